@@ -1,1 +1,3 @@
-//! placeholder
+//! VRML97 runtime (work in progress).
+pub mod native;
+pub mod nodes;

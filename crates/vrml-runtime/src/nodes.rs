@@ -1,0 +1,1 @@
+//! Built-in node interfaces (in progress).
