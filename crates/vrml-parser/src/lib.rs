@@ -1,3 +1,89 @@
-//! VRML97 parser (work in progress).
+//! A lossless parser for VRML97 (ISO/IEC 14772-1:1997, classic UTF-8 encoding).
+//!
+//! ```
+//! let source = "#VRML V2.0 utf8\nShape { geometry Box { size 1 2 3 } } # a box\n";
+//! let document = vrml_parser::parse(source).unwrap();
+//! assert_eq!(document.to_string(), source); // lossless, byte for byte
+//! let pretty = vrml_parser::canonical(&document);
+//! assert!(pretty.contains("geometry Box {"));
+//! ```
+//!
+//! # Guarantees
+//! * Every input that parses prints back byte for byte (`document.to_string() == source`):
+//!   comments, commas, CR/LF/CRLF, number spelling and a missing final newline included.
+//! * A run of numbers is one [`Token`], never one per number: the tree of a file that is mostly
+//!   coordinates costs a small fraction of its size, and parsing is one linear pass.
+//! * No input makes the parser panic, recurse without bound or allocate beyond a small multiple
+//!   of its size: nesting stops at [`Options::max_depth`] with [`ErrorKind::TooDeep`].
+//! * Errors carry a byte span; [`ParseError::render`] gives `path:line:col`, the line and a caret.
+//!
+//! # Limitations
+//! * The tree is syntax only: it does not know node or field types (the `vrml-runtime` crate
+//!   types values and resolves PROTOs). A field value is kept as the atoms it is written with.
+//! * Recovery stops at the first error (VRML has no separators to resynchronise on).
+
+#![forbid(unsafe_code)]
+
+mod canonical;
+mod decode;
+mod error;
+mod header;
+mod lexer;
+mod lossless;
+mod parser;
+mod tree;
 mod types;
+pub mod write;
+
+pub use canonical::canonical;
+pub use decode::{decode, is_gzip};
+pub use error::{ErrorKind, Label, ParseError, Severity, Warning, line_col, render};
+pub use tree::*;
 pub use types::{AccessKind, FieldType};
+
+/// Limits and switches for reading a file. Every limit has a default that real files never reach.
+#[derive(Clone, Debug)]
+pub struct Options {
+    /// Deepest nesting of nodes, lists and PROTO bodies (default 512). Real files stay below 50;
+    /// the limit keeps recursion within the stack of a 2 MiB thread.
+    pub max_depth: usize,
+    /// Largest input accepted by [`decode`], compressed or not (default 2 GiB).
+    pub max_input_bytes: u64,
+    /// Largest text a gzip input may inflate to (default 2 GiB).
+    pub max_decompressed_bytes: u64,
+    /// Replace invalid UTF-8 by U+FFFD instead of failing (default false).
+    pub lossy_utf8: bool,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            max_depth: 512,
+            max_input_bytes: 2 << 30,
+            max_decompressed_bytes: 2 << 30,
+            lossy_utf8: false,
+        }
+    }
+}
+
+/// Parse VRML97 text with the default [`Options`].
+pub fn parse(source: &str) -> Result<Document<'_>, ParseError> {
+    parse_with(source, &Options::default())
+}
+
+/// Parse VRML97 text. For bytes (gzip, BOM, encodings) call [`decode`] first.
+pub fn parse_with<'s>(source: &'s str, options: &Options) -> Result<Document<'s>, ParseError> {
+    let mut warnings = Vec::new();
+    let header_end = header::header(source, &mut warnings)?;
+    let mut parser = parser::Parser::new(source, header_end, options);
+    let statements = parser.statements(lexer::Kind::Eof)?;
+    let end = parser.rest();
+    warnings.append(&mut parser.warnings);
+    Ok(Document {
+        source,
+        header: &source[..header_end],
+        statements,
+        end,
+        warnings,
+    })
+}

@@ -1,0 +1,3 @@
+pub fn canonical(_d: &crate::Document) -> String {
+    String::new()
+}

@@ -1,0 +1,600 @@
+//! Recursive descent over Annex A. Each function parses one production and returns its tree;
+//! the first token that does not fit stops the parse with "expected X, found Y" (VRML has no
+//! statement separators to resynchronise on, so one precise error beats a cascade).
+//!
+//! Recursion happens only through nodes (a node inside a field value) and nested PROTO bodies;
+//! both go through [`Parser::enter`], which enforces `Options::max_depth`, so no input can
+//! overflow the stack.
+
+use crate::error::{ErrorKind, Label, ParseError, Warning};
+use crate::lexer::{Kind, Lexer};
+use crate::tree::*;
+use crate::{AccessKind, FieldType, Options};
+
+/// The reserved words of 4.3.1.
+pub(crate) const KEYWORDS: [&str; 14] = [
+    "DEF",
+    "EXTERNPROTO",
+    "FALSE",
+    "IS",
+    "NULL",
+    "PROTO",
+    "ROUTE",
+    "TO",
+    "TRUE",
+    "USE",
+    "eventIn",
+    "eventOut",
+    "exposedField",
+    "field",
+];
+
+/// Field types X3D adds; accepted in declarations with a warning, since X3D-era tools write them.
+const X3D_TYPES: [&str; 22] = [
+    "SFDouble",
+    "MFDouble",
+    "SFColorRGBA",
+    "MFColorRGBA",
+    "SFVec2d",
+    "MFVec2d",
+    "SFVec3d",
+    "MFVec3d",
+    "SFVec4f",
+    "MFVec4f",
+    "SFVec4d",
+    "MFVec4d",
+    "SFMatrix3f",
+    "MFMatrix3f",
+    "SFMatrix3d",
+    "MFMatrix3d",
+    "SFMatrix4f",
+    "MFMatrix4f",
+    "SFMatrix4d",
+    "MFMatrix4d",
+    "MFBool",
+    "MFImage",
+];
+
+/// X3D classic-encoding statements that X3D-era tools write under a VRML97 header.
+const X3D_STATEMENTS: [&str; 6] = ["PROFILE", "COMPONENT", "UNIT", "META", "IMPORT", "EXPORT"];
+
+pub(crate) fn is_keyword(word: &str) -> bool {
+    KEYWORDS.contains(&word)
+}
+
+type PResult<T> = Result<T, ParseError>;
+
+/// Where an interface declaration stands, which decides what may follow its name.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum DeclContext {
+    /// PROTO interface: fields and exposedFields take a value.
+    Proto,
+    /// EXTERNPROTO interface: no values.
+    ExternProto,
+    /// Script body: a value or `IS name`.
+    Script,
+}
+
+pub(crate) struct Parser<'s, 'o> {
+    lx: Lexer<'s>,
+    options: &'o Options,
+    depth: usize,
+    pub(crate) warnings: Vec<Warning>,
+}
+
+impl<'s, 'o> Parser<'s, 'o> {
+    pub(crate) fn new(src: &'s str, pos: usize, options: &'o Options) -> Parser<'s, 'o> {
+        Parser {
+            lx: Lexer::new(src, pos),
+            options,
+            depth: 0,
+            warnings: Vec::new(),
+        }
+    }
+
+    fn expected<T>(&mut self, expected: &str) -> PResult<T> {
+        let found = self.lx.found();
+        Err(ParseError::new(
+            ErrorKind::Expected {
+                expected: expected.to_string(),
+                found,
+            },
+            self.lx.next_span(),
+        ))
+    }
+
+    /// Take the next token if it is `kind`, else fail with `expected`.
+    fn expect(&mut self, kind: Kind, expected: &str) -> PResult<Token<'s>> {
+        if self.lx.peek() == kind {
+            Ok(self.lx.bump())
+        } else {
+            self.expected(expected)
+        }
+    }
+
+    /// Take the next token if it is the keyword `word`.
+    fn expect_word(&mut self, word: &str) -> PResult<Token<'s>> {
+        if self.lx.peek() == Kind::Word && self.lx.word() == word {
+            Ok(self.lx.bump())
+        } else {
+            self.expected(&format!("`{word}`"))
+        }
+    }
+
+    /// Take an identifier that is not a reserved word (`what` says which kind of name).
+    fn name(&mut self, what: &str) -> PResult<Token<'s>> {
+        if self.lx.peek() != Kind::Word {
+            return self.expected(what);
+        }
+        let word = self.lx.word();
+        if is_keyword(word) {
+            return Err(ParseError::new(
+                ErrorKind::ReservedWord(word.to_string()),
+                self.lx.next_span(),
+            ));
+        }
+        Ok(self.lx.bump())
+    }
+
+    /// A node name (after DEF, USE, in a ROUTE). A reserved word here is unambiguous, and real
+    /// files do it (`DEF IS IntegerSequencer`), so it is accepted with a warning.
+    fn node_name(&mut self, what: &str) -> PResult<Token<'s>> {
+        if self.lx.peek() != Kind::Word {
+            return self.expected(what);
+        }
+        let token = self.lx.bump();
+        if is_keyword(token.text) {
+            self.warnings.push(Warning {
+                message: format!(
+                    "`{}` is a reserved word (4.3.1) used as a node name",
+                    token.text
+                ),
+                span: token.span(),
+            });
+        }
+        Ok(token)
+    }
+
+    fn at_word(&mut self, word: &str) -> bool {
+        self.lx.peek() == Kind::Word && self.lx.word() == word
+    }
+
+    fn enter(&mut self, at: Span) -> PResult<()> {
+        self.depth += 1;
+        if self.depth > self.options.max_depth {
+            return Err(ParseError::new(
+                ErrorKind::TooDeep(self.options.max_depth),
+                at,
+            ));
+        }
+        Ok(())
+    }
+
+    fn leave(&mut self) {
+        self.depth -= 1;
+    }
+
+    /// Statements up to the end of the file (`close == Eof`) or a PROTO body's `}`.
+    pub(crate) fn statements(&mut self, close: Kind) -> PResult<Vec<Statement<'s>>> {
+        let mut statements = Vec::new();
+        loop {
+            let kind = self.lx.peek();
+            if kind == close {
+                return Ok(statements);
+            }
+            if kind == Kind::Word {
+                match self.lx.word() {
+                    "PROTO" => {
+                        statements.push(Statement::Proto(self.proto()?));
+                        continue;
+                    }
+                    "EXTERNPROTO" => {
+                        statements.push(Statement::ExternProto(self.externproto()?));
+                        continue;
+                    }
+                    "ROUTE" => {
+                        statements.push(Statement::Route(self.route()?));
+                        continue;
+                    }
+                    "DEF" | "USE" => {
+                        statements.push(Statement::Node(self.node_statement()?));
+                        continue;
+                    }
+                    w if X3D_STATEMENTS.contains(&w) && !self.lx.word_then_brace() => {
+                        statements.push(Statement::X3d(self.x3d_statement()?));
+                        continue;
+                    }
+                    w if !is_keyword(w) => {
+                        statements.push(Statement::Node(NodeStatement::Node(self.node()?)));
+                        continue;
+                    }
+                    _ => {}
+                }
+            }
+            let expected = if close == Kind::Eof {
+                "a node, PROTO, EXTERNPROTO or ROUTE"
+            } else {
+                "a node, PROTO, EXTERNPROTO, ROUTE or `}`"
+            };
+            return self.expected(expected);
+        }
+    }
+
+    /// `node | DEF name node | USE name`.
+    fn node_statement(&mut self) -> PResult<NodeStatement<'s>> {
+        if self.at_word("DEF") {
+            let def = self.lx.bump();
+            let name = self.node_name("a node name after DEF")?;
+            let node = self.node()?;
+            Ok(NodeStatement::Def { def, name, node })
+        } else if self.at_word("USE") {
+            let use_ = self.lx.bump();
+            let name = self.node_name("a node name after USE")?;
+            Ok(NodeStatement::Use { use_, name })
+        } else {
+            Ok(NodeStatement::Node(self.node()?))
+        }
+    }
+
+    /// `Type { body }`.
+    fn node(&mut self) -> PResult<Node<'s>> {
+        let type_name = self.name("a node type")?;
+        self.enter(type_name.span())?;
+        let open = self.expect(
+            Kind::LBrace,
+            &format!("`{{` after node type `{}`", type_name.text),
+        )?;
+        let mut body = Vec::new();
+        let close = loop {
+            match self.lx.peek() {
+                Kind::RBrace => break self.lx.bump(),
+                Kind::Word => body.push(self.body_element()?),
+                Kind::Eof => {
+                    let mut e = self.expected::<()>("a field name or `}`").unwrap_err();
+                    e.labels.push(Label {
+                        span: open.span(),
+                        message: format!("the body of this `{}` is not closed", type_name.text),
+                    });
+                    return Err(e);
+                }
+                _ => return self.expected("a field name or `}`"),
+            }
+        };
+        self.leave();
+        Ok(Node {
+            type_name,
+            open,
+            body,
+            close,
+        })
+    }
+
+    fn body_element(&mut self) -> PResult<BodyElement<'s>> {
+        match self.lx.word() {
+            "ROUTE" => return Ok(BodyElement::Route(self.route()?)),
+            "PROTO" => return Ok(BodyElement::Proto(self.proto()?)),
+            "EXTERNPROTO" => return Ok(BodyElement::ExternProto(self.externproto()?)),
+            "eventIn" | "eventOut" | "field" | "exposedField" => {
+                return Ok(BodyElement::Declaration(
+                    self.declaration(DeclContext::Script)?,
+                ));
+            }
+            w if is_keyword(w) => return self.expected("a field name or `}`"),
+            _ => {}
+        }
+        let name = self.lx.bump();
+        if self.at_word("IS") {
+            let is = self.lx.bump();
+            let target = self.name("an interface name after IS")?;
+            return Ok(BodyElement::Is { name, is, target });
+        }
+        let value = self.value(name.text).map_err(|mut e| {
+            // `size 8 8 asd }`: the word that took the place of a value is the culprit.
+            if matches!(e.kind, ErrorKind::Expected { .. }) && e.span.start > name.offset {
+                e.labels.push(Label {
+                    span: e.span,
+                    message: "found here".into(),
+                });
+                e.span = name.span();
+            }
+            e
+        })?;
+        Ok(BodyElement::Field { name, value })
+    }
+
+    /// One field value: a number run, a string, TRUE/FALSE/NULL, a node statement or a list.
+    fn value(&mut self, field: &str) -> PResult<Value<'s>> {
+        match self.lx.peek() {
+            Kind::LBracket => {
+                let open = self.lx.bump();
+                self.enter(open.span())?;
+                let mut items = Vec::new();
+                let close = loop {
+                    match self.lx.peek() {
+                        Kind::RBracket => break self.lx.bump(),
+                        Kind::Eof => {
+                            let mut e = self.expected::<()>("a value or `]`").unwrap_err();
+                            e.labels.push(Label {
+                                span: open.span(),
+                                message: "this `[` is not closed".into(),
+                            });
+                            return Err(e);
+                        }
+                        _ => match self.atom()? {
+                            Some(item) => items.push(item),
+                            None if self.lx.peek() == Kind::Word && !is_keyword(self.lx.word()) => {
+                                let word = self.lx.bump();
+                                self.warnings.push(Warning {
+                                    message: format!(
+                                        "bare word `{}` in a list is not a VRML97 value",
+                                        word.text
+                                    ),
+                                    span: word.span(),
+                                });
+                                items.push(Value::Word(word));
+                            }
+                            None => return self.expected("a value or `]`"),
+                        },
+                    }
+                };
+                self.leave();
+                Ok(Value::List(List { open, items, close }))
+            }
+            _ => match self.atom()? {
+                Some(value) => Ok(value),
+                None => self.expected(&format!("a value for `{field}`")),
+            },
+        }
+    }
+
+    /// A value that is not a list, or `None` when the next token cannot start one.
+    fn atom(&mut self) -> PResult<Option<Value<'s>>> {
+        Ok(Some(match self.lx.peek() {
+            Kind::Number => Value::Numbers(self.lx.numbers()?),
+            Kind::String => Value::String(self.lx.string()?),
+            Kind::Word => match self.lx.word() {
+                "TRUE" | "FALSE" => Value::Bool(self.lx.bump()),
+                "NULL" => Value::Null(self.lx.bump()),
+                "DEF" | "USE" => Value::Node(Box::new(self.node_statement()?)),
+                w if !is_keyword(w) && self.lx.word_then_brace() => {
+                    Value::Node(Box::new(NodeStatement::Node(self.node()?)))
+                }
+                _ => return Ok(None),
+            },
+            _ => return Ok(None),
+        }))
+    }
+
+    /// `access type name [value | IS name]`.
+    fn declaration(&mut self, context: DeclContext) -> PResult<Declaration<'s>> {
+        let access_token = self.lx.bump();
+        let access =
+            AccessKind::from_keyword(access_token.text).expect("caller checked the keyword");
+        if self.lx.peek() != Kind::Word {
+            return self.expected("a field type");
+        }
+        let type_word = self.lx.word();
+        let field_type = FieldType::from_name(type_word);
+        if field_type.is_none() {
+            if !X3D_TYPES.contains(&type_word) {
+                return Err(ParseError::new(
+                    ErrorKind::UnknownFieldType(type_word.to_string()),
+                    self.lx.next_span(),
+                ));
+            }
+            self.warnings.push(Warning {
+                message: format!("`{type_word}` is an X3D field type, not a VRML97 one"),
+                span: self.lx.next_span(),
+            });
+        }
+        let type_token = self.lx.bump();
+        let name = self.name(&format!("a name for the {access}"))?;
+        let init = match context {
+            DeclContext::ExternProto => DeclarationInit::None,
+            _ if self.at_word("IS") && context == DeclContext::Script => {
+                let is = self.lx.bump();
+                let target = self.name("an interface name after IS")?;
+                DeclarationInit::Is { is, target }
+            }
+            _ if access.has_value() => DeclarationInit::Value(self.value(name.text)?),
+            _ => DeclarationInit::None,
+        };
+        Ok(Declaration {
+            access_token,
+            access,
+            type_token,
+            field_type,
+            name,
+            init,
+        })
+    }
+
+    /// `[ declarations ]` of a PROTO or EXTERNPROTO.
+    fn interface(
+        &mut self,
+        context: DeclContext,
+    ) -> PResult<(Token<'s>, Vec<Declaration<'s>>, Token<'s>)> {
+        let open = self.expect(Kind::LBracket, "`[` to open the interface")?;
+        let mut decls = Vec::new();
+        loop {
+            match self.lx.peek() {
+                Kind::RBracket => return Ok((open, decls, self.lx.bump())),
+                Kind::Word if AccessKind::from_keyword(self.lx.word()).is_some() => {
+                    decls.push(self.declaration(context)?);
+                }
+                _ => return self.expected("`eventIn`, `eventOut`, `field`, `exposedField` or `]`"),
+            }
+        }
+    }
+
+    /// `PROTO Name [ interface ] { body }`.
+    fn proto(&mut self) -> PResult<Proto<'s>> {
+        let keyword = self.lx.bump();
+        let name = self.name("a name for the PROTO")?;
+        self.enter(keyword.span())?;
+        let (open_interface, interface, close_interface) = self.interface(DeclContext::Proto)?;
+        let open_body = self.expect(Kind::LBrace, "`{` to open the PROTO body")?;
+        let body = self.statements(Kind::RBrace)?;
+        let close_body = self.lx.bump();
+        self.leave();
+        // 4.8.3: the body holds at least one node, and (IS grammar) its first node is not a USE.
+        match body.iter().find_map(|s| match s {
+            Statement::Node(n) => Some(n),
+            _ => None,
+        }) {
+            None => self.warnings.push(Warning {
+                message: format!(
+                    "PROTO `{}` has no node in its body; its instances are empty",
+                    name.text
+                ),
+                span: name.span(),
+            }),
+            Some(NodeStatement::Use { use_, .. }) => self.warnings.push(Warning {
+                message: format!(
+                    "the first node of PROTO `{}` is a USE (the grammar wants a node)",
+                    name.text
+                ),
+                span: use_.span(),
+            }),
+            Some(_) => {}
+        }
+        Ok(Proto {
+            keyword,
+            name,
+            open_interface,
+            interface,
+            close_interface,
+            open_body,
+            body,
+            close_body,
+        })
+    }
+
+    /// `EXTERNPROTO Name [ interface ] urls`.
+    fn externproto(&mut self) -> PResult<ExternProto<'s>> {
+        let keyword = self.lx.bump();
+        let name = self.name("a name for the EXTERNPROTO")?;
+        let (open_interface, interface, close_interface) =
+            self.interface(DeclContext::ExternProto)?;
+        let urls = match self.lx.peek() {
+            Kind::String | Kind::LBracket => self.value("url")?,
+            _ => return self.expected("a URL string or a list of URLs"),
+        };
+        if let Value::List(list) = &urls {
+            if let Some(bad) = list.items.iter().find(|v| !matches!(v, Value::String(_))) {
+                return Err(ParseError::new(
+                    ErrorKind::Expected {
+                        expected: "a URL string".into(),
+                        found: describe(bad),
+                    },
+                    bad.first().span(),
+                ));
+            }
+        }
+        Ok(ExternProto {
+            keyword,
+            name,
+            open_interface,
+            interface,
+            close_interface,
+            urls,
+        })
+    }
+
+    /// `ROUTE a.b TO c.d`.
+    fn route(&mut self) -> PResult<Route<'s>> {
+        let keyword = self.lx.bump();
+        let from_node = self.node_name("a node name after ROUTE")?;
+        let from_dot = self.expect(Kind::Dot, "`.` between node and eventOut")?;
+        let from_field = self.name("an eventOut name")?;
+        let to = self.expect_word("TO")?;
+        let to_node = self.node_name("a node name after TO")?;
+        let to_dot = self.expect(Kind::Dot, "`.` between node and eventIn")?;
+        let to_field = self.name("an eventIn name")?;
+        Ok(Route {
+            keyword,
+            from_node,
+            from_dot,
+            from_field,
+            to,
+            to_node,
+            to_dot,
+            to_field,
+        })
+    }
+
+    /// `PROFILE name`, `COMPONENT name[:level]`, `UNIT category name factor`,
+    /// `META "key" "value"`, `IMPORT inline.exported [AS name]`, `EXPORT name [AS name]`.
+    fn x3d_statement(&mut self) -> PResult<X3dStatement<'s>> {
+        let keyword = self.lx.bump();
+        self.warnings.push(Warning {
+            message: format!(
+                "`{}` is an X3D statement, not VRML97; kept as written",
+                keyword.text
+            ),
+            span: keyword.span(),
+        });
+        let mut tokens = Vec::new();
+        match keyword.text {
+            "META" => {
+                for _ in 0..2 {
+                    if self.lx.peek() != Kind::String {
+                        return self.expected("a string after META");
+                    }
+                    tokens.push(self.lx.string()?);
+                }
+            }
+            "UNIT" => {
+                tokens.push(self.node_name("a unit category")?);
+                tokens.push(self.node_name("a unit name")?);
+                if self.lx.peek() != Kind::Number {
+                    return self.expected("a conversion factor");
+                }
+                tokens.push(self.lx.numbers()?);
+            }
+            "COMPONENT" => {
+                tokens.push(self.node_name("a component name")?);
+                // `Core : 1`, `Core :1`, `Core:1`: `:` is an identifier character in VRML.
+                if self.lx.peek() == Kind::Word && self.lx.word().starts_with(':') {
+                    let colon = self.lx.bump();
+                    tokens.push(colon);
+                    if colon.text == ":" && self.lx.peek() == Kind::Number {
+                        tokens.push(self.lx.numbers()?);
+                    }
+                }
+            }
+            "IMPORT" => {
+                tokens.push(self.node_name("an Inline name after IMPORT")?);
+                tokens.push(self.expect(Kind::Dot, "`.` after the Inline name")?);
+                tokens.push(self.node_name("an exported name")?);
+            }
+            _ => tokens.push(self.node_name(&format!("a name after {}", keyword.text))?),
+        }
+        if matches!(keyword.text, "IMPORT" | "EXPORT") && self.at_word("AS") {
+            tokens.push(self.lx.bump());
+            tokens.push(self.node_name("a name after AS")?);
+        }
+        Ok(X3dStatement { keyword, tokens })
+    }
+
+    /// The trivia after the last statement.
+    pub(crate) fn rest(&mut self) -> &'s str {
+        self.lx.rest()
+    }
+}
+
+fn describe(value: &Value<'_>) -> String {
+    match value {
+        Value::Numbers(t) => format!(
+            "number `{}`",
+            t.text
+                .split(|c: char| c.is_ascii_whitespace())
+                .next()
+                .unwrap_or("")
+        ),
+        Value::String(_) => "a string".into(),
+        Value::Bool(t) | Value::Null(t) | Value::Word(t) => format!("`{}`", t.text),
+        Value::Node(_) => "a node".into(),
+        Value::List(_) => "`[`".into(),
+    }
+}

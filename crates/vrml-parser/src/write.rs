@@ -1,0 +1,1 @@
+//! Low-level encoders shared by every printer.
