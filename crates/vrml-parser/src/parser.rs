@@ -58,6 +58,14 @@ const X3D_TYPES: [&str; 22] = [
 /// X3D classic-encoding statements that X3D-era tools write under a VRML97 header.
 const X3D_STATEMENTS: [&str; 6] = ["PROFILE", "COMPONENT", "UNIT", "META", "IMPORT", "EXPORT"];
 
+/// A word like `HERMITE`: what extension nodes use as enumeration values in lists. Anything
+/// else bare in a list (`*`) is junk and stays an error.
+fn is_enum_word(word: &str) -> bool {
+    !is_keyword(word)
+        && word.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
+        && word.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
 pub(crate) fn is_keyword(word: &str) -> bool {
     KEYWORDS.contains(&word)
 }
@@ -288,9 +296,12 @@ impl<'s, 'o> Parser<'s, 'o> {
             let target = self.name("an interface name after IS")?;
             return Ok(BodyElement::Is { name, is, target });
         }
+        self.lx.peek();
+        let value_start = self.lx.offset();
         let value = self.value(name.text).map_err(|mut e| {
-            // `size 8 8 asd }`: the word that took the place of a value is the culprit.
-            if matches!(e.kind, ErrorKind::Expected { .. }) && e.span.start > name.offset {
+            // `size 8 8 asd }`: when nothing after a name can start a value, the name itself is
+            // the culprit (a stray word, or a field whose value is missing).
+            if matches!(e.kind, ErrorKind::Expected { .. }) && e.span.start == value_start {
                 e.labels.push(Label {
                     span: e.span,
                     message: "found here".into(),
@@ -322,7 +333,9 @@ impl<'s, 'o> Parser<'s, 'o> {
                         }
                         _ => match self.atom()? {
                             Some(item) => items.push(item),
-                            None if self.lx.peek() == Kind::Word && !is_keyword(self.lx.word()) => {
+                            None if self.lx.peek() == Kind::Word
+                                && is_enum_word(self.lx.word()) =>
+                            {
                                 let word = self.lx.bump();
                                 self.warnings.push(Warning {
                                     message: format!(

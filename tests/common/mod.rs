@@ -1,0 +1,116 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+
+/// The shared corpus, or `None` (with a message saying so) when it is absent.
+pub fn corpus() -> Option<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus");
+    if root.join("EXPECT.tsv").is_file() {
+        Some(root)
+    } else {
+        eprintln!("SKIPPED: ../shared/corpus is absent; the corpus tests did not run");
+        None
+    }
+}
+
+/// One row of `EXPECT.tsv`.
+pub struct Expect {
+    pub path: String,
+    pub expect: String,
+    pub reason: String,
+}
+
+/// The rows of `EXPECT.tsv`.
+pub fn expectations(root: &Path) -> Vec<Expect> {
+    let text = std::fs::read_to_string(root.join("EXPECT.tsv")).expect("EXPECT.tsv is readable");
+    text.lines()
+        .skip(1)
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let mut cols = l.split('\t');
+            Expect {
+                path: cols.next().unwrap_or_default().to_string(),
+                expect: cols.next().unwrap_or_default().to_string(),
+                reason: cols.next().unwrap_or_default().to_string(),
+            }
+        })
+        .collect()
+}
+
+/// The significant tokens of VRML text after its first line, found by a tokenizer written
+/// independently of the parser: strings, brackets, braces, dots, and words or numbers; comments,
+/// whitespace and commas dropped. Two texts that parse to the same tree apart from trivia have
+/// the same tokens.
+pub fn significant_tokens(text: &str) -> Vec<&str> {
+    let body = match text.find(['\n', '\r']) {
+        Some(i) => &text[i..],
+        None => "",
+    };
+    let b = body.as_bytes();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            b' ' | b'\t' | b'\n' | b'\r' | b',' => i += 1,
+            b'#' => {
+                while i < b.len() && b[i] != b'\n' && b[i] != b'\r' {
+                    i += 1;
+                }
+            }
+            b'"' => {
+                let start = i;
+                i += 1;
+                while i < b.len() && b[i] != b'"' {
+                    i += if b[i] == b'\\' { 2 } else { 1 };
+                }
+                i = (i + 1).min(b.len());
+                out.push(&body[start..i]);
+            }
+            b'{' | b'}' | b'[' | b']' => {
+                out.push(&body[i..i + 1]);
+                i += 1;
+            }
+            _ => {
+                let start = i;
+                while i < b.len()
+                    && !matches!(
+                        b[i],
+                        b' ' | b'\t'
+                            | b'\n'
+                            | b'\r'
+                            | b','
+                            | b'#'
+                            | b'"'
+                            | b'{'
+                            | b'}'
+                            | b'['
+                            | b']'
+                    )
+                {
+                    i += 1;
+                }
+                out.push(&body[start..i]);
+            }
+        }
+    }
+    out
+}
+
+/// A unified-style line diff of two texts, for failure messages (first differing lines only).
+pub fn diff(expected: &str, actual: &str) -> String {
+    let (e, a): (Vec<&str>, Vec<&str>) = (expected.lines().collect(), actual.lines().collect());
+    let first = e
+        .iter()
+        .zip(&a)
+        .position(|(x, y)| x != y)
+        .unwrap_or(e.len().min(a.len()));
+    let mut out = format!("first difference at line {}:\n", first + 1);
+    for l in e.iter().skip(first).take(5) {
+        out.push_str(&format!("- {l}\n"));
+    }
+    for l in a.iter().skip(first).take(5) {
+        out.push_str(&format!("+ {l}\n"));
+    }
+    out
+}
