@@ -90,7 +90,27 @@ pub fn significant_tokens(text: &str) -> Vec<&str> {
                 {
                     i += 1;
                 }
-                out.push(&body[start..i]);
+                let word = &body[start..i];
+                let wb = word.as_bytes();
+                let number = wb[0].is_ascii_digit()
+                    || matches!(wb[0], b'+' | b'-')
+                    || (wb[0] == b'.' && wb.get(1).is_some_and(u8::is_ascii_digit));
+                if number {
+                    out.push(word);
+                } else {
+                    // `A.b`, `A . b` and `A. b` are the same ROUTE tokens.
+                    let mut rest = word;
+                    while let Some(dot) = rest.find('.') {
+                        if dot > 0 {
+                            out.push(&rest[..dot]);
+                        }
+                        out.push(".");
+                        rest = &rest[dot + 1..];
+                    }
+                    if !rest.is_empty() {
+                        out.push(rest);
+                    }
+                }
             }
         }
     }
@@ -113,4 +133,52 @@ pub fn diff(expected: &str, actual: &str) -> String {
         out.push_str(&format!("+ {l}\n"));
     }
     out
+}
+
+/// Compare `actual` with the golden file `expected_path`; with `UPDATE_EXPECT=1`, write it
+/// instead. A mismatch is pushed onto `failures` with a diff.
+pub fn golden(expected_path: &Path, actual: &str, failures: &mut Vec<String>) {
+    if std::env::var_os("UPDATE_EXPECT").is_some_and(|v| v == "1") {
+        std::fs::write(expected_path, actual).expect("golden file is writable");
+        return;
+    }
+    match std::fs::read_to_string(expected_path) {
+        Ok(expected) if expected == actual => {}
+        Ok(expected) => failures.push(format!(
+            "{} differs (bless with UPDATE_EXPECT=1):\n{}",
+            expected_path.display(),
+            diff(&expected, actual)
+        )),
+        Err(_) => failures.push(format!(
+            "{} is missing (create it with UPDATE_EXPECT=1)",
+            expected_path.display()
+        )),
+    }
+}
+
+/// The `.wrl` inputs of a fixture folder (not the `.expected.wrl` outputs), sorted.
+pub fn fixtures(stage: &str) -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fixtures")
+        .join(stage);
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+        .map(|e| e.expect("fixture folder is readable").path())
+        .filter(|p| {
+            let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
+            (name.ends_with(".wrl") || name.ends_with(".wrl.gz")) && !name.contains(".expected.")
+        })
+        .collect();
+    files.sort();
+    files
+}
+
+/// `dir/stem` + `suffix` for a fixture `dir/stem.wrl`.
+pub fn sibling(fixture: &Path, suffix: &str) -> PathBuf {
+    let name = fixture.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    let stem = name
+        .strip_suffix(".wrl.gz")
+        .or_else(|| name.strip_suffix(".wrl"))
+        .unwrap_or(name);
+    fixture.with_file_name(format!("{stem}{suffix}"))
 }

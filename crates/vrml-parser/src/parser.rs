@@ -72,6 +72,11 @@ pub(crate) fn is_keyword(word: &str) -> bool {
 
 type PResult<T> = Result<T, ParseError>;
 
+/// Stack left below which a recursive step continues on a new segment.
+const RED_ZONE: usize = 64 * 1024;
+/// Size of each new stack segment.
+const STACK_SEGMENT: usize = 1024 * 1024;
+
 /// Where an interface declaration stands, which decides what may follow its name.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum DeclContext {
@@ -101,14 +106,27 @@ impl<'s, 'o> Parser<'s, 'o> {
     }
 
     fn expected<T>(&mut self, expected: &str) -> PResult<T> {
+        Err(self.error_expected(expected))
+    }
+
+    /// Kept out of line: error paths must not grow the frames of the recursive functions.
+    #[cold]
+    #[inline(never)]
+    fn error_expected(&mut self, expected: &str) -> ParseError {
         let found = self.lx.found();
-        Err(ParseError::new(
+        ParseError::new(
             ErrorKind::Expected {
                 expected: expected.to_string(),
                 found,
             },
             self.lx.next_span(),
-        ))
+        )
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn error_no_brace(&mut self, type_name: &str) -> ParseError {
+        self.error_expected(&format!("`{{` after node type `{type_name}`"))
     }
 
     /// Take the next token if it is `kind`, else fail with `expected`.
@@ -193,15 +211,15 @@ impl<'s, 'o> Parser<'s, 'o> {
             if kind == Kind::Word {
                 match self.lx.word() {
                     "PROTO" => {
-                        statements.push(Statement::Proto(self.proto()?));
+                        statements.push(Statement::Proto(Box::new(self.proto()?)));
                         continue;
                     }
                     "EXTERNPROTO" => {
-                        statements.push(Statement::ExternProto(self.externproto()?));
+                        statements.push(Statement::ExternProto(Box::new(self.externproto()?)));
                         continue;
                     }
                     "ROUTE" => {
-                        statements.push(Statement::Route(self.route()?));
+                        statements.push(Statement::Route(Box::new(self.route()?)));
                         continue;
                     }
                     "DEF" | "USE" => {
@@ -245,13 +263,21 @@ impl<'s, 'o> Parser<'s, 'o> {
     }
 
     /// `Type { body }`.
+    ///
+    /// Nodes are where the parser recurses (a node in a field value of a node), so this is where
+    /// the stack is guarded: `stacker` continues on a fresh heap-allocated segment when little is
+    /// left, so even a debug build on a small thread reaches `max_depth` safely.
     fn node(&mut self) -> PResult<Node<'s>> {
+        stacker::maybe_grow(RED_ZONE, STACK_SEGMENT, || self.node_here())
+    }
+
+    fn node_here(&mut self) -> PResult<Node<'s>> {
         let type_name = self.name("a node type")?;
         self.enter(type_name.span())?;
-        let open = self.expect(
-            Kind::LBrace,
-            &format!("`{{` after node type `{}`", type_name.text),
-        )?;
+        if self.lx.peek() != Kind::LBrace {
+            return Err(self.error_no_brace(type_name.text));
+        }
+        let open = self.lx.bump();
         let mut body = Vec::new();
         let close = loop {
             match self.lx.peek() {
@@ -279,13 +305,13 @@ impl<'s, 'o> Parser<'s, 'o> {
 
     fn body_element(&mut self) -> PResult<BodyElement<'s>> {
         match self.lx.word() {
-            "ROUTE" => return Ok(BodyElement::Route(self.route()?)),
-            "PROTO" => return Ok(BodyElement::Proto(self.proto()?)),
-            "EXTERNPROTO" => return Ok(BodyElement::ExternProto(self.externproto()?)),
+            "ROUTE" => return Ok(BodyElement::Route(Box::new(self.route()?))),
+            "PROTO" => return Ok(BodyElement::Proto(Box::new(self.proto()?))),
+            "EXTERNPROTO" => return Ok(BodyElement::ExternProto(Box::new(self.externproto()?))),
             "eventIn" | "eventOut" | "field" | "exposedField" => {
-                return Ok(BodyElement::Declaration(
+                return Ok(BodyElement::Declaration(Box::new(
                     self.declaration(DeclContext::Script)?,
-                ));
+                )));
             }
             w if is_keyword(w) => return self.expected("a field name or `}`"),
             _ => {}
@@ -401,7 +427,7 @@ impl<'s, 'o> Parser<'s, 'o> {
             });
         }
         let type_token = self.lx.bump();
-        let name = self.name(&format!("a name for the {access}"))?;
+        let name = self.name("a member name")?;
         let init = match context {
             DeclContext::ExternProto => DeclarationInit::None,
             _ if self.at_word("IS") && context == DeclContext::Script => {
@@ -440,8 +466,12 @@ impl<'s, 'o> Parser<'s, 'o> {
         }
     }
 
-    /// `PROTO Name [ interface ] { body }`.
+    /// `PROTO Name [ interface ] { body }`, with the stack guarded as in [`Parser::node`].
     fn proto(&mut self) -> PResult<Proto<'s>> {
+        stacker::maybe_grow(RED_ZONE, STACK_SEGMENT, || self.proto_here())
+    }
+
+    fn proto_here(&mut self) -> PResult<Proto<'s>> {
         let keyword = self.lx.bump();
         let name = self.name("a name for the PROTO")?;
         self.enter(keyword.span())?;
@@ -609,5 +639,90 @@ fn describe(value: &Value<'_>) -> String {
         Value::Bool(t) | Value::Null(t) | Value::Word(t) => format!("`{}`", t.text),
         Value::Node(_) => "a node".into(),
         Value::List(_) => "`[`".into(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::{ErrorKind, Options, parse, parse_with};
+
+    /// 100,000 levels of anything stop at the depth limit with a typed error, not a stack
+    /// overflow (the test thread has the default 2 MiB stack, in a debug build).
+    #[test]
+    fn deep_nesting_is_a_typed_error() {
+        let n = 100_000;
+        let nodes = format!(
+            "#VRML V2.0 utf8\n{}{}",
+            "Group { children ".repeat(n),
+            "}".repeat(n)
+        );
+        let sfnodes = format!(
+            "#VRML V2.0 utf8\n{}{}",
+            "Shape { geometry ".repeat(n),
+            "}".repeat(n)
+        );
+        let protos = format!("#VRML V2.0 utf8\n{}", "PROTO P [] { ".repeat(n));
+        for text in [&nodes, &sfnodes, &protos] {
+            let e = parse(text).unwrap_err();
+            assert_eq!(e.kind, ErrorKind::TooDeep(512), "{e}");
+        }
+        let brackets = format!("#VRML V2.0 utf8\nGroup {{ children {} }}", "[".repeat(n));
+        let e = parse(&brackets).unwrap_err();
+        assert!(matches!(e.kind, ErrorKind::Expected { .. }), "{e}");
+        assert_eq!(e.span.start, 34, "the second `[` is the error");
+    }
+
+    #[test]
+    fn nesting_up_to_the_limit_parses() {
+        let options = Options {
+            max_depth: 64,
+            ..Options::default()
+        };
+        let ok = format!(
+            "#VRML V2.0 utf8\n{}{}",
+            "Group { children ".repeat(63),
+            "Group {}".to_string() + &"}".repeat(63)
+        );
+        assert!(parse_with(&ok, &options).is_ok());
+        let deep = format!(
+            "#VRML V2.0 utf8\n{}{}",
+            "Group { children ".repeat(64),
+            "Group {}".to_string() + &"}".repeat(64)
+        );
+        assert_eq!(
+            parse_with(&deep, &options).unwrap_err().kind,
+            ErrorKind::TooDeep(64)
+        );
+    }
+
+    #[test]
+    fn a_number_run_is_one_token() {
+        let text = format!(
+            "#VRML V2.0 utf8\nCoordinate {{ point [ {} ] }}",
+            "1.5 -2 3e2, ".repeat(10_000)
+        );
+        let doc = parse(&text).unwrap();
+        let crate::Statement::Node(n) = &doc.statements[0] else {
+            panic!()
+        };
+        let crate::BodyElement::Field {
+            value: crate::Value::List(list),
+            ..
+        } = &n.node().unwrap().body[0]
+        else {
+            panic!()
+        };
+        assert_eq!(list.items.len(), 1);
+    }
+
+    #[test]
+    fn keywords_are_case_sensitive() {
+        // `def` is a node type name here, not DEF.
+        let e = parse("#VRML V2.0 utf8\ndef X Group {}").unwrap_err();
+        assert!(
+            e.to_string().contains("expected `{` after node type `def`"),
+            "{e}"
+        );
+        assert!(parse("#VRML V2.0 utf8\nShape { geometry Box {} }").is_ok());
     }
 }

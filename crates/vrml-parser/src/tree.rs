@@ -69,11 +69,11 @@ pub enum Statement<'s> {
     /// `Type { … }`, `DEF name Type { … }` or `USE name`.
     Node(NodeStatement<'s>),
     /// `PROTO Name [ … ] { … }`.
-    Proto(Proto<'s>),
+    Proto(Box<Proto<'s>>),
     /// `EXTERNPROTO Name [ … ] urls`.
-    ExternProto(ExternProto<'s>),
+    ExternProto(Box<ExternProto<'s>>),
     /// `ROUTE a.b TO c.d`.
-    Route(Route<'s>),
+    Route(Box<Route<'s>>),
     /// An X3D statement in a VRML97 file, kept verbatim with a warning.
     X3d(X3dStatement<'s>),
 }
@@ -173,13 +173,13 @@ pub enum BodyElement<'s> {
     },
     /// `eventIn T name`, `field T name value`, ... (Script bodies; other nodes are told off by the
     /// resolver, but X3D-style unknown nodes use them too, so the syntax keeps them).
-    Declaration(Declaration<'s>),
+    Declaration(Box<Declaration<'s>>),
     /// A ROUTE inside a node body.
-    Route(Route<'s>),
+    Route(Box<Route<'s>>),
     /// A PROTO inside a node body.
-    Proto(Proto<'s>),
+    Proto(Box<Proto<'s>>),
     /// An EXTERNPROTO inside a node body.
-    ExternProto(ExternProto<'s>),
+    ExternProto(Box<ExternProto<'s>>),
 }
 
 /// An interface declaration: in a PROTO or EXTERNPROTO interface, or in a Script body.

@@ -1,1 +1,56 @@
-fn main() {}
+//! `wrl`: check, format, expand VRML97 files and generate fractal mountains.
+//!
+//! Exit codes, for every subcommand: 0 when all is well (warnings allowed), 1 when an input has
+//! an error, 2 on a usage or I/O error.
+
+#![forbid(unsafe_code)]
+
+mod check;
+mod fmt;
+mod io;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Check, format and expand VRML97 (.wrl) files.
+#[derive(Parser)]
+#[command(name = "wrl", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Check files for errors and print them as `path:line:col: error: message` with the line.
+    ///
+    /// Reads .wrl, .wrl.gz and .wrz (gzip is recognised by its content). Exits 0 when every file
+    /// is clean (warnings allowed), 1 when any has an error, 2 on I/O errors.
+    Check(check::Args),
+    /// Print a file in the canonical form: one field per line, two-space indentation, numbers
+    /// as written and wrapped to 80 columns, comments kept.
+    ///
+    /// Writes to standard output, or to OUT (gzip-compressed when OUT ends in .gz or .wrz).
+    /// With --check, writes nothing and exits 1 when the file is not in canonical form.
+    Fmt(fmt::Args),
+}
+
+/// How a run ended, most serious last.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Outcome {
+    /// Nothing wrong.
+    Clean = 0,
+    /// An input has errors (or is not formatted, for `fmt --check`).
+    Errors = 1,
+    /// A usage or I/O error.
+    Failed = 2,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let outcome = match cli.command {
+        Command::Check(args) => check::run(&args),
+        Command::Fmt(args) => fmt::run(&args),
+    };
+    ExitCode::from(outcome as u8)
+}
