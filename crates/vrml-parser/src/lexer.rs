@@ -56,7 +56,7 @@ fn ends_number(b: u8) -> bool {
 
 /// Whether the text at `i` starts a number: a digit, a sign, or `.` before a digit.
 #[inline(always)]
-fn starts_number(bytes: &[u8], i: usize) -> bool {
+pub(crate) fn starts_number(bytes: &[u8], i: usize) -> bool {
     match bytes.get(i) {
         Some(b'0'..=b'9' | b'+' | b'-') => true,
         Some(b'.') => matches!(bytes.get(i + 1), Some(b'0'..=b'9')),
@@ -86,19 +86,15 @@ pub(crate) fn scan_number(bytes: &[u8], mut i: usize) -> Result<usize, usize> {
             Err(bad_end(bytes, start))
         };
     }
-    while i < bytes.len() && bytes[i].is_ascii_digit() {
-        i += 1;
-    }
-    let mut digits = i - int_start;
+    i += digits(bytes, i);
+    let mut digits_seen = i - int_start;
     if bytes.get(i) == Some(&b'.') {
         i += 1;
-        let frac_start = i;
-        while i < bytes.len() && bytes[i].is_ascii_digit() {
-            i += 1;
-        }
-        digits += i - frac_start;
+        let n = digits(bytes, i);
+        i += n;
+        digits_seen += n;
     }
-    if digits == 0 {
+    if digits_seen == 0 {
         return Err(bad_end(bytes, start));
     }
     if matches!(bytes.get(i), Some(b'e' | b'E')) {
@@ -106,11 +102,9 @@ pub(crate) fn scan_number(bytes: &[u8], mut i: usize) -> Result<usize, usize> {
         if matches!(bytes.get(i), Some(b'+' | b'-')) {
             i += 1;
         }
-        let exp_start = i;
-        while i < bytes.len() && bytes[i].is_ascii_digit() {
-            i += 1;
-        }
-        if i == exp_start {
+        let n = digits(bytes, i);
+        i += n;
+        if n == 0 {
             return Err(bad_end(bytes, start));
         }
     }
@@ -118,6 +112,40 @@ pub(crate) fn scan_number(bytes: &[u8], mut i: usize) -> Result<usize, usize> {
         Some(&b) if !ends_number(b) => Err(bad_end(bytes, start)),
         _ => Ok(i),
     }
+}
+
+/// How many ASCII digits start at `i`. Eight bytes at a time (SWAR): the length of a digit run
+/// varies from number to number, and a byte loop mispredicts its exit on almost every number;
+/// one word test finds the end of a typical run without a data-dependent branch.
+#[inline(always)]
+fn digits(bytes: &[u8], mut i: usize) -> usize {
+    let start = i;
+    while let Some(chunk) = bytes.get(i..i + 8) {
+        let word = u64::from_le_bytes(chunk.try_into().expect("eight bytes"));
+        let n = leading_digits(word);
+        i += n;
+        if n < 8 {
+            return i - start;
+        }
+    }
+    while i < bytes.len() && bytes[i].is_ascii_digit() {
+        i += 1;
+    }
+    i - start
+}
+
+/// The number of ASCII digits at the start (lowest bytes) of `word`.
+#[inline(always)]
+fn leading_digits(word: u64) -> usize {
+    const LOW7: u64 = 0x7f7f_7f7f_7f7f_7f7f;
+    const HIGH: u64 = 0x8080_8080_8080_8080;
+    let low = word & LOW7;
+    // High bit of each byte: set when the byte is >= 0x3A, < 0x30, or >= 0x80 (not a digit).
+    // `low` bytes are at most 0x7F, so the additions never carry into the next byte.
+    let above = low + 0x4646_4646_4646_4646;
+    let at_least_0 = low + 0x5050_5050_5050_5050;
+    let not_digit = (above | !at_least_0 | word) & HIGH;
+    (not_digit.trailing_zeros() / 8) as usize
 }
 
 /// The end of the malformed text that starts at `start`: up to the next byte that ends a number.
@@ -239,15 +267,8 @@ impl<'s> Lexer<'s> {
 
     /// Consume a run of numbers, from the first to the end of the last, as one token.
     pub(crate) fn numbers(&mut self) -> Result<Token<'s>, ParseError> {
-        let bytes = self.bytes;
-        let mut i = self.start;
-        let end = loop {
-            let end = scan_number(bytes, i).map_err(|bad| self.invalid_number(i, bad))?;
-            i = skip_trivia(bytes, end);
-            if !starts_number(bytes, i) {
-                break end;
-            }
-        };
+        let end = crate::scan::number_run(self.bytes, self.start)
+            .map_err(|(start, end)| self.invalid_number(start, end))?;
         Ok(self.take(end - self.start))
     }
 
@@ -344,6 +365,31 @@ mod tests {
             ".", "e5", "-", "+", "1e", "1e+", "0x", "1.2.3", "1..2", "12abc", "0xFG", "--1", "1.5f",
         ] {
             assert!(number(bad).is_err(), "{bad} accepted");
+        }
+    }
+
+    #[test]
+    fn digit_runs_are_counted_exactly() {
+        for b in 0..=255u8 {
+            let mut chunk = *b"12345678";
+            chunk[3] = b;
+            let want = if b.is_ascii_digit() { 8 } else { 3 };
+            assert_eq!(
+                leading_digits(u64::from_le_bytes(chunk)),
+                want,
+                "byte {b:#x}"
+            );
+        }
+        for s in [
+            "",
+            "1",
+            "123456789012345678x",
+            "12345678",
+            "1234567",
+            "123 4",
+        ] {
+            let want = s.bytes().take_while(u8::is_ascii_digit).count();
+            assert_eq!(digits(s.as_bytes(), 0), want, "{s}");
         }
     }
 

@@ -31,6 +31,7 @@ mod header;
 mod lexer;
 mod lossless;
 mod parser;
+mod scan;
 mod tree;
 mod types;
 pub mod write;
