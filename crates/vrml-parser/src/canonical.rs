@@ -147,9 +147,22 @@ impl<'s> Printer<'s> {
         }
     }
 
+    /// Indentation for the current level at the start of a line.
+    fn indent(&mut self) {
+        for _ in 0..self.level.0 {
+            self.out.push_str("  ");
+        }
+        self.col += self.level.width();
+    }
+
+    /// ASCII text (numbers) on the current line.
+    fn push_ascii(&mut self, s: &str) {
+        self.out.push_str(s);
+        self.col += s.len();
+    }
+
     fn comment_line(&mut self, text: &str) {
-        let indent = self.level.to_string();
-        self.push(&indent);
+        self.indent();
         self.push(text);
         self.finish_line();
         self.blank_ok = true;
@@ -182,8 +195,7 @@ impl<'s> Printer<'s> {
         if newlines_after >= 2 {
             self.blank();
         }
-        let indent = self.level.to_string();
-        self.push(&indent);
+        self.indent();
         self.push(text);
         self.blank_ok = true;
     }
@@ -425,16 +437,15 @@ impl<'s> Printer<'s> {
         for item in &list.items {
             let t = match item {
                 Value::Numbers(t) => {
-                    let groups = groups(t.text);
-                    if groups.iter().any(|g| g.comment.is_some()) {
-                        return None;
-                    }
-                    text.push(' ');
-                    for (i, g) in groups.iter().enumerate() {
-                        if i > 0 {
-                            text.push(' ');
+                    let mut groups = Groups::new(t.text);
+                    let mut buffer = String::new();
+                    while let Some(comment) = groups.next(&mut buffer) {
+                        // Stop early: a long run never fits, and runs can be huge.
+                        if comment.is_some() || text.len() + buffer.len() > WIDTH {
+                            return None;
                         }
-                        text.push_str(&g.text);
+                        text.push(' ');
+                        text.push_str(&buffer);
                     }
                     t
                 }
@@ -461,53 +472,52 @@ impl<'s> Printer<'s> {
     /// Pack a number run into lines at the current level. With `continues`, the first group may
     /// go on the current line (after a field name); continuation lines are one level deeper.
     fn numbers(&mut self, run: &'s str, continues: bool) {
-        let indent = self.level.to_string();
         let mut at_start = !continues;
-        for group in groups(run) {
+        let mut groups = Groups::new(run);
+        let mut text = String::new();
+        while let Some(comment) = groups.next(&mut text) {
             let space = usize::from(!at_start);
-            if self.col + space + group.text.len() <= WIDTH {
+            if self.col + space + text.len() <= WIDTH {
                 // The group fits here.
                 if !at_start {
-                    self.push(" ");
+                    self.push_ascii(" ");
                 }
-                self.push(&group.text);
-            } else if !at_start && self.level.width() + group.text.len() <= WIDTH {
+                self.push_ascii(&text);
+            } else if !at_start && self.level.width() + text.len() <= WIDTH {
                 // It fits on a line of its own.
                 self.finish_line();
-                self.push(&indent);
-                self.push(&group.text);
+                self.indent();
+                self.push_ascii(&text);
             } else {
                 // Longer than a line: wrap it number by number, starting here, so that a second
                 // pass (which sees the lines this one wrote as groups) makes the same lines.
                 let mut empty = at_start;
-                for number in group.text.split(' ') {
+                for number in text.split(' ') {
                     if !empty && self.col + 1 + number.len() > WIDTH {
                         self.finish_line();
-                        self.push(&indent);
+                        self.indent();
                         empty = true;
                     }
                     if !empty {
-                        self.push(" ");
+                        self.push_ascii(" ");
                     }
-                    self.push(number);
+                    self.push_ascii(number);
                     empty = false;
                 }
             }
             at_start = false;
-            if let Some((comment, own_line)) = group.comment {
-                if own_line {
-                    self.finish_line();
-                    for c in comment {
-                        self.comment_line(c);
-                    }
-                } else {
-                    self.add_trailing(comment[0]);
-                    self.finish_line();
-                    for c in &comment[1..] {
-                        self.comment_line(c);
+            if let Some((comments, own_line)) = comment {
+                let mut comments = comments.iter();
+                if !own_line {
+                    if let Some(first) = comments.next() {
+                        self.add_trailing(first.text);
                     }
                 }
-                self.push(&indent);
+                self.finish_line();
+                for c in comments {
+                    self.comment_line(c.text);
+                }
+                self.indent();
                 at_start = true;
             }
         }
@@ -519,52 +529,53 @@ impl<'s> Printer<'s> {
     }
 }
 
-/// A group of numbers that stays on one line.
-struct Group<'s> {
-    /// The numbers, one space apart, with the comma that ended the group if there was one.
-    text: String,
-    /// Comments after the group, and whether the first stood on its own line.
-    comment: Option<(Vec<&'s str>, bool)>,
+/// The groups of a number run, one at a time: numbers that stay on one line, cut at commas,
+/// line breaks and comments. Streaming, with one reused buffer, because runs hold millions of
+/// numbers.
+struct Groups<'s> {
+    run: &'s str,
+    at: usize,
 }
 
-/// Cut a number run into groups at commas, line breaks and comments.
-fn groups(run: &str) -> Vec<Group<'_>> {
-    let bytes = run.as_bytes();
-    let mut groups = Vec::new();
-    let mut text = String::new();
-    let mut i = 0;
-    while i < bytes.len() {
-        let end = scan_number(bytes, i).unwrap_or_else(|e| e);
-        if !text.is_empty() {
-            text.push(' ');
-        }
-        text.push_str(&run[i..end]);
-        let next = skip_trivia(bytes, end);
-        let gap = &run[end..next];
-        let comma = gap.contains(',');
-        if comma {
-            text.push(',');
-        }
-        let (list, _) = comments(gap);
-        if !list.is_empty() {
-            let own_line = list[0].newlines_before > 0;
-            groups.push(Group {
-                text: std::mem::take(&mut text),
-                comment: Some((list.iter().map(|c| c.text).collect(), own_line)),
-            });
-        } else if comma || gap.contains(['\n', '\r']) || next == bytes.len() {
-            groups.push(Group {
-                text: std::mem::take(&mut text),
-                comment: None,
-            });
-        }
-        i = next;
+impl<'s> Groups<'s> {
+    fn new(run: &'s str) -> Groups<'s> {
+        Groups { run, at: 0 }
     }
-    if !text.is_empty() {
-        groups.push(Group {
-            text,
-            comment: None,
-        });
+
+    /// Write the next group into `text` (numbers one space apart, with the comma that ended the
+    /// group if there was one). Returns the comments after it (and whether the first stood on
+    /// its own line), or `None` when the run is done.
+    #[allow(clippy::type_complexity)]
+    fn next(&mut self, text: &mut String) -> Option<Option<(Vec<Comment<'s>>, bool)>> {
+        let bytes = self.run.as_bytes();
+        if self.at >= bytes.len() {
+            return None;
+        }
+        text.clear();
+        loop {
+            let start = self.at;
+            let end = scan_number(bytes, start).unwrap_or_else(|e| e);
+            if !text.is_empty() {
+                text.push(' ');
+            }
+            text.push_str(&self.run[start..end]);
+            let next = skip_trivia(bytes, end);
+            self.at = next;
+            let gap = &self.run[end..next];
+            if gap == " " {
+                continue;
+            }
+            if gap.contains(',') {
+                text.push(',');
+            }
+            if gap.contains('#') {
+                let (list, _) = comments(gap);
+                let own_line = list[0].newlines_before > 0;
+                return Some(Some((list, own_line)));
+            }
+            if gap.contains([',', '\n', '\r']) || next == bytes.len() {
+                return Some(None);
+            }
+        }
     }
-    groups
 }
