@@ -14,7 +14,8 @@ use vrml_parser::{Options, canonical, decode, line_col, parse};
 
 /// Invalid files whose fault is syntactic, with where the parser must stop (line, column) and a
 /// piece of its message. Positions were read off the files by hand.
-const SYNTAX_ERRORS: &[(&str, Option<(usize, usize)>, &str)] = &[
+type SyntaxError = (&'static str, Option<(usize, usize)>, &'static str);
+const SYNTAX_ERRORS: &[SyntaxError] = &[
     (
         "coin3d+coin/models/io/incorrect/bug055-2.wrl",
         Some((10, 12)),

@@ -174,13 +174,27 @@ impl<'s> Printer<'s> {
     }
 
     fn line_text(&mut self, pre: &'s str, text: &str) {
+        let newlines_after = self.break_line(pre);
+        if newlines_after >= 2 {
+            self.blank();
+        }
+        self.indent();
+        self.push(text);
+        self.blank_ok = true;
+    }
+
+    /// End the current line before what follows `pre`: a comment that stood on the same line as
+    /// what came before goes to the end of that line, the others (and any queued) on lines of
+    /// their own. Returns the line breaks after the last comment.
+    fn break_line(&mut self, pre: &'s str) -> usize {
         let (list, newlines_after) = comments(pre);
         let mut own = list.as_slice();
-        if let Some(first) = list.first() {
-            if first.newlines_before == 0 && self.col > 0 {
-                self.add_trailing(first.text);
-                own = &list[1..];
-            }
+        if let Some(first) = list.first()
+            && first.newlines_before == 0
+            && self.col > 0
+        {
+            self.add_trailing(first.text);
+            own = &list[1..];
         }
         self.finish_line();
         for text in std::mem::take(&mut self.queued) {
@@ -192,12 +206,7 @@ impl<'s> Printer<'s> {
             }
             self.comment_line(c.text);
         }
-        if newlines_after >= 2 {
-            self.blank();
-        }
-        self.indent();
-        self.push(text);
-        self.blank_ok = true;
+        newlines_after
     }
 
     /// Continue the current line with `token`, after a space when `space`.
@@ -226,24 +235,7 @@ impl<'s> Printer<'s> {
     }
 
     fn end_comments(&mut self, pre: &'s str) {
-        let (list, _) = comments(pre);
-        let mut own = list.as_slice();
-        if let Some(first) = list.first() {
-            if first.newlines_before == 0 && self.col > 0 {
-                self.add_trailing(first.text);
-                own = &list[1..];
-            }
-        }
-        self.finish_line();
-        for text in std::mem::take(&mut self.queued) {
-            self.comment_line(text);
-        }
-        for c in own {
-            if c.newlines_before >= 2 {
-                self.blank();
-            }
-            self.comment_line(c.text);
-        }
+        self.break_line(pre);
     }
 
     /// The closing token of a block, back at the outer level.
@@ -508,10 +500,8 @@ impl<'s> Printer<'s> {
             at_start = false;
             if let Some((comments, own_line)) = comment {
                 let mut comments = comments.iter();
-                if !own_line {
-                    if let Some(first) = comments.next() {
-                        self.add_trailing(first.text);
-                    }
+                if !own_line && let Some(first) = comments.next() {
+                    self.add_trailing(first.text);
                 }
                 self.finish_line();
                 for c in comments {

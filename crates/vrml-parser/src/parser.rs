@@ -523,16 +523,16 @@ impl<'s, 'o> Parser<'s, 'o> {
             Kind::String | Kind::LBracket => self.value("url")?,
             _ => return self.expected("a URL string or a list of URLs"),
         };
-        if let Value::List(list) = &urls {
-            if let Some(bad) = list.items.iter().find(|v| !matches!(v, Value::String(_))) {
-                return Err(ParseError::new(
-                    ErrorKind::Expected {
-                        expected: "a URL string".into(),
-                        found: describe(bad),
-                    },
-                    bad.first().span(),
-                ));
-            }
+        if let Value::List(list) = &urls
+            && let Some(bad) = list.items.iter().find(|v| !matches!(v, Value::String(_)))
+        {
+            return Err(ParseError::new(
+                ErrorKind::Expected {
+                    expected: "a URL string".into(),
+                    found: describe(bad),
+                },
+                bad.first().span(),
+            ));
         }
         Ok(ExternProto {
             keyword,

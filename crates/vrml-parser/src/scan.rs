@@ -187,10 +187,9 @@ mod tests {
                 .collect();
             // Mostly valid runs, so that long stretches reach the block path.
             if round % 2 == 0 {
-                for k in 0..text.len() {
-                    if matches!(text[k], b'e' | b'E' | b'x' | b'a' | b'#' | b']') && next() % 8 != 0
-                    {
-                        text[k] = b' ';
+                for byte in text.iter_mut() {
+                    if matches!(*byte, b'e' | b'E' | b'x' | b'a' | b'#' | b']') && next() % 8 != 0 {
+                        *byte = b' ';
                     }
                 }
             }
