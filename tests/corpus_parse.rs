@@ -115,12 +115,12 @@ fn corpus_parses_round_trips_and_formats_idempotently() {
             (expect, Err(error), _) => failures.push(format!("{} ({expect}): {error}", row.path)),
         }
     }
-    println!(
+    common::report(&format!(
         "corpus: {good} files parsed, round-tripped and formatted idempotently ({:.1} MB); \
          {rejected} syntactically invalid files rejected at the right place; \
          {semantic} invalid files parse (their faults are semantic: the resolver's job)",
         bytes as f64 / 1e6
-    );
+    ));
     assert!(
         failures.is_empty(),
         "{} corpus failures:\n{}",

@@ -3,13 +3,20 @@
 
 use std::path::{Path, PathBuf};
 
+/// Print a line that shows in the test run's output even when the harness captures output
+/// (it captures the print macros, not direct writes): corpus counts and skips must be seen.
+pub fn report(line: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "{line}");
+}
+
 /// The shared corpus, or `None` (with a message saying so) when it is absent.
 pub fn corpus() -> Option<PathBuf> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus");
     if root.join("EXPECT.tsv").is_file() {
         Some(root)
     } else {
-        eprintln!("SKIPPED: ../shared/corpus is absent; the corpus tests did not run");
+        report("SKIPPED: ../shared/corpus is absent; the corpus tests did not run");
         None
     }
 }
