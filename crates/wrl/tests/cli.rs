@@ -13,14 +13,23 @@ fn wrl(args: &[&str], stdin: Option<&[u8]>) -> Output {
         .expect("wrl runs");
     if let Some(input) = stdin {
         use std::io::Write;
-        child.stdin.take().expect("stdin").write_all(input).expect("stdin accepts input");
+        child
+            .stdin
+            .take()
+            .expect("stdin")
+            .write_all(input)
+            .expect("stdin accepts input");
     }
     drop(child.stdin.take());
     child.wait_with_output().expect("wrl finishes")
 }
 
 fn fixture(path: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures").join(path).to_string_lossy().into_owned()
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures")
+        .join(path)
+        .to_string_lossy()
+        .into_owned()
 }
 
 fn temp(name: &str) -> PathBuf {
@@ -35,7 +44,14 @@ fn stderr(o: &Output) -> String {
 
 #[test]
 fn check_exits_0_on_clean_files_and_1_with_the_error_place() {
-    let ok = wrl(&["check", &fixture("parse/proto.wrl"), &fixture("parse/lexical.wrl")], None);
+    let ok = wrl(
+        &[
+            "check",
+            &fixture("parse/proto.wrl"),
+            &fixture("parse/lexical.wrl"),
+        ],
+        None,
+    );
     assert_eq!(ok.status.code(), Some(0), "{}", stderr(&ok));
     assert!(ok.stderr.is_empty(), "{}", stderr(&ok));
 
@@ -43,7 +59,10 @@ fn check_exits_0_on_clean_files_and_1_with_the_error_place() {
     let out = wrl(&["check", &fixture("parse/proto.wrl"), &bad], None);
     assert_eq!(out.status.code(), Some(1));
     let err = stderr(&out);
-    assert!(err.starts_with(&format!("{bad}:3:9: error: unterminated string")), "{err}");
+    assert!(
+        err.starts_with(&format!("{bad}:3:9: error: unterminated string")),
+        "{err}"
+    );
     assert!(err.contains("3 |   title \"never closed"), "{err}");
 }
 
@@ -51,14 +70,22 @@ fn check_exits_0_on_clean_files_and_1_with_the_error_place() {
 fn check_prints_warnings_but_exits_0() {
     let out = wrl(&["check", &fixture("parse/x3d-extensions.wrl")], None);
     assert_eq!(out.status.code(), Some(0));
-    assert!(stderr(&out).contains("warning: `PROFILE` is an X3D statement"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("warning: `PROFILE` is an X3D statement"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]
 fn check_exits_2_on_io_errors_and_usage_errors() {
     let out = wrl(&["check", "/no/such/file.wrl"], None);
     assert_eq!(out.status.code(), Some(2));
-    assert!(stderr(&out).contains("cannot read /no/such/file.wrl"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("cannot read /no/such/file.wrl"),
+        "{}",
+        stderr(&out)
+    );
     assert_eq!(wrl(&["check"], None).status.code(), Some(2));
     assert_eq!(wrl(&["frobnicate"], None).status.code(), Some(2));
 }
@@ -71,7 +98,11 @@ fn check_reports_invalid_utf8_with_line_and_lossy_reads_it() {
     let out = wrl(&["check", &p], None);
     assert_eq!(out.status.code(), Some(1));
     assert!(stderr(&out).contains(":2:"), "{}", stderr(&out));
-    assert!(stderr(&out).contains("invalid UTF-8 at line 2"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("invalid UTF-8 at line 2"),
+        "{}",
+        stderr(&out)
+    );
     assert_eq!(wrl(&["check", "--lossy", &p], None).status.code(), Some(0));
 }
 
@@ -83,8 +114,19 @@ fn fmt_writes_the_canonical_form_and_check_mode_tells_formatted_from_not() {
     let expected = std::fs::read_to_string(fixture("parse/proto.expected.wrl")).unwrap();
     assert_eq!(String::from_utf8(out.stdout).unwrap(), expected);
 
-    assert_eq!(wrl(&["fmt", "--check", &input], None).status.code(), Some(1));
-    assert_eq!(wrl(&["fmt", "--check", &fixture("parse/proto.expected.wrl")], None).status.code(), Some(0));
+    assert_eq!(
+        wrl(&["fmt", "--check", &input], None).status.code(),
+        Some(1)
+    );
+    assert_eq!(
+        wrl(
+            &["fmt", "--check", &fixture("parse/proto.expected.wrl")],
+            None
+        )
+        .status
+        .code(),
+        Some(0)
+    );
     // Standard input, and what it formats is already canonical.
     let piped = wrl(&["fmt", "-"], Some(expected.as_bytes()));
     assert_eq!(String::from_utf8(piped.stdout).unwrap(), expected);
@@ -95,11 +137,18 @@ fn fmt_output_ending_in_gz_or_wrz_is_gzip_and_reads_back() {
     for name in ["out.wrl.gz", "out.wrz"] {
         let out_path = temp(name);
         let o = out_path.to_string_lossy();
-        let run = wrl(&["fmt", &fixture("parse/def-use-route.wrl"), "-o", &o], None);
+        let run = wrl(
+            &["fmt", &fixture("parse/def-use-route.wrl"), "-o", &o],
+            None,
+        );
         assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
         let bytes = std::fs::read(&out_path).unwrap();
         assert_eq!(&bytes[..2], &[0x1f, 0x8b], "{name} is gzip");
-        assert_eq!(wrl(&["fmt", "--check", &o], None).status.code(), Some(0), "{name} reads back canonical");
+        assert_eq!(
+            wrl(&["fmt", "--check", &o], None).status.code(),
+            Some(0),
+            "{name} reads back canonical"
+        );
     }
 }
 
@@ -108,7 +157,11 @@ fn fmt_refuses_a_file_with_errors() {
     let out = wrl(&["fmt", &fixture("parse-errors/nested-list.wrl")], None);
     assert_eq!(out.status.code(), Some(1));
     assert!(out.stdout.is_empty());
-    assert!(stderr(&out).contains("nested-list.wrl:2:22: error:"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("nested-list.wrl:2:22: error:"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]
@@ -119,6 +172,9 @@ fn help_says_what_each_command_does() {
     for cmd in ["check", "fmt"] {
         let out = wrl(&[cmd, "--help"], None);
         assert_eq!(out.status.code(), Some(0));
-        assert!(String::from_utf8_lossy(&out.stdout).contains("Usage: wrl"), "{cmd}");
+        assert!(
+            String::from_utf8_lossy(&out.stdout).contains("Usage: wrl"),
+            "{cmd}"
+        );
     }
 }

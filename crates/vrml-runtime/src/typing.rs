@@ -1,0 +1,1 @@
+//! Typing syntax values into field values (in progress).
