@@ -8,6 +8,7 @@ mod error;
 pub mod load;
 pub mod native;
 pub mod nodes;
+mod resolve;
 mod scene;
 mod typing;
 mod value;
@@ -15,6 +16,7 @@ mod write;
 
 pub use error::{Diagnostic, ResolveError, Source};
 pub use load::{FileLoader, LoadError, Loaded, Loader};
+pub use resolve::resolve;
 pub use scene::{
     Declaration, ExternProtoDecl, Field, Location, Name, Node, NodeId, NodeKind, Route, Scene,
     SourceId,
@@ -32,6 +34,9 @@ pub struct Options<'a> {
     pub natives: bool,
     /// Loads EXTERNPROTO files; `None` leaves every EXTERNPROTO unloaded, with a warning.
     pub loader: Option<&'a dyn Loader>,
+    /// The resolved document's own location, as the loader understands it: the base of its
+    /// relative EXTERNPROTO URLs (for [`FileLoader`], a file path).
+    pub location: &'a str,
     /// Most nodes a resolved scene may have, expansion included (default 10 million).
     pub max_nodes: usize,
     /// Deepest nesting of PROTO instances inside PROTO bodies (default 64).
@@ -48,6 +53,7 @@ impl Default for Options<'_> {
             strict: false,
             natives: true,
             loader: None,
+            location: "",
             max_nodes: 10_000_000,
             max_proto_depth: 64,
             max_externproto_depth: 16,

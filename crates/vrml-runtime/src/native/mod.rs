@@ -40,6 +40,7 @@ mod noise;
 mod normals;
 #[cfg(test)]
 mod stats;
+pub mod wiring;
 
 pub use colour::{colors_by_height, height_color};
 pub use lattice::{index, point_count};

@@ -1,0 +1,305 @@
+//! EXTERNPROTO (4.9): the implementation is loaded on first use through the [`crate::Loader`],
+//! URL by URL (4.5.2), and checked against the declared interface. What cannot be loaded stays
+//! in the scene, declaration and instances, with a warning naming every URL tried.
+
+use super::proto::{ProtoDef, TypeDef};
+use super::{Binding, Resolver, Scope};
+use crate::error::Source;
+use crate::load::split_fragment;
+use crate::native::wiring::{NativeKind, native_urn};
+use crate::scene::{Declaration, ExternProtoDecl, Node, NodeKind, SourceId};
+use std::borrow::Cow;
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::rc::Rc;
+use vrml_parser::{
+    self as syntax, AccessKind, BodyElement, FieldType, Span, Statement, Token, Value,
+};
+
+/// An EXTERNPROTO declaration and what became of it.
+pub(crate) struct ExternDef<'a> {
+    pub name: &'a str,
+    pub name_span: Span,
+    pub interface: Vec<(AccessKind, FieldType, &'a str)>,
+    pub urls: Vec<String>,
+    pub source: SourceId,
+    pub location: Rc<str>,
+    pub extern_depth: usize,
+    pub state: RefCell<State<'a>>,
+}
+
+#[derive(Clone)]
+pub(crate) enum State<'a> {
+    /// Not needed yet: loading waits for the first instance.
+    Unresolved,
+    Loaded(Rc<ProtoDef<'a>>),
+    Native(NativeKind),
+    /// Could not be loaded: index into `Scene::extern_protos`.
+    Unloaded(usize),
+}
+
+impl<'a> Resolver<'a, '_> {
+    /// `EXTERNPROTO Name [ interface ] urls`.
+    pub fn define_externproto(
+        &mut self,
+        e: &'a syntax::ExternProto<'a>,
+        scope: &mut Scope<'a, '_>,
+    ) {
+        let mut interface = Vec::new();
+        for d in &e.interface {
+            match d.field_type {
+                Some(ty) => interface.push((d.access, ty, d.name.text)),
+                None => self.error(
+                    scope.at(d.type_token.span()),
+                    format!("`{}` is not a VRML97 field type", d.type_token.text),
+                ),
+            }
+        }
+        let urls: Vec<String> = match &e.urls {
+            Value::String(t) => vec![vrml_parser::write::unquote(t.text)],
+            Value::List(list) => list
+                .items
+                .iter()
+                .filter_map(|v| match v {
+                    Value::String(t) => Some(vrml_parser::write::unquote(t.text)),
+                    _ => None,
+                })
+                .collect(),
+            _ => Vec::new(),
+        };
+        if urls.is_empty() {
+            self.warn(
+                scope.at(e.name.span()),
+                format!("EXTERNPROTO `{}` has no URL", e.name.text),
+            );
+        }
+        let native = self
+            .options
+            .natives
+            .then(|| urls.iter().find_map(|u| native_urn(u)))
+            .flatten();
+        let state = match native.or_else(|| {
+            crate::native::wiring::native_kind(e.name.text).filter(|_| self.options.natives)
+        }) {
+            Some(kind) => State::Native(kind),
+            None => State::Unresolved,
+        };
+        let def = ExternDef {
+            name: e.name.text,
+            name_span: e.name.span(),
+            interface,
+            urls,
+            source: scope.source,
+            location: scope.location.clone(),
+            extern_depth: scope.extern_depth,
+            state: RefCell::new(state),
+        };
+        scope.types = scope.types.with(e.name.text, TypeDef::Extern(Rc::new(def)));
+    }
+
+    /// An instance of an EXTERNPROTO: of its implementation once loaded, else kept as it is.
+    pub fn extern_instance(
+        &mut self,
+        def: &Rc<ExternDef<'a>>,
+        node: &'a syntax::Node<'a>,
+        name: Option<&Token<'a>>,
+        scope: &mut Scope<'a, '_>,
+    ) -> Option<Binding> {
+        let state = self.load_externproto(def);
+        match state {
+            State::Loaded(proto) => self.instance(&proto, node, name, scope),
+            State::Native(kind) => self.native(kind, None, node, name, scope),
+            State::Unloaded(index) => self.unloaded_instance(def, index, node, name, scope),
+            State::Unresolved => None,
+        }
+    }
+
+    fn load_externproto(&mut self, def: &ExternDef<'a>) -> State<'a> {
+        let state = def.state.borrow().clone();
+        if !matches!(state, State::Unresolved) {
+            return state;
+        }
+        let mut tried = Vec::new();
+        let mut found = None;
+        for url in &def.urls {
+            match self.try_url(def, url) {
+                Ok(proto) => {
+                    found = Some(proto);
+                    break;
+                }
+                Err(reason) => tried.push(format!("`{url}`: {reason}")),
+            }
+        }
+        let state = match found {
+            Some(proto) => State::Loaded(proto),
+            None => {
+                let at = crate::Location {
+                    source: def.source,
+                    span: def.name_span,
+                };
+                let tried = if tried.is_empty() {
+                    "no URL".to_string()
+                } else {
+                    tried.join("; ")
+                };
+                self.warn(
+                    at,
+                    format!("EXTERNPROTO `{}` could not be loaded (tried {tried}); it and its instances are kept unexpanded", def.name),
+                );
+                self.scene.extern_protos.push(ExternProtoDecl {
+                    name: def.name.to_string(),
+                    interface: def
+                        .interface
+                        .iter()
+                        .map(|&(access, ty, name)| Declaration {
+                            access,
+                            ty,
+                            name: name.to_string(),
+                        })
+                        .collect(),
+                    urls: def.urls.clone(),
+                });
+                State::Unloaded(self.scene.extern_protos.len() - 1)
+            }
+        };
+        *def.state.borrow_mut() = state.clone();
+        state
+    }
+
+    /// Load one URL and find its PROTO; `Err` says why not.
+    fn try_url(&mut self, def: &ExternDef<'a>, url: &str) -> Result<Rc<ProtoDef<'a>>, String> {
+        let (path, fragment) = split_fragment(url);
+        let loader = self
+            .options
+            .loader
+            .ok_or("no loader was given (Options::loader)")?;
+        if def.extern_depth + 1 > self.options.max_externproto_depth {
+            return Err(format!(
+                "EXTERNPROTO files nested deeper than {} (Options::max_externproto_depth)",
+                self.options.max_externproto_depth
+            ));
+        }
+        // `#Name` alone names a PROTO of the same file.
+        let (source, document, location) = if path.is_empty() && def.source.0 > 0 {
+            let location = self.sources[def.source.0 as usize - 1].name.clone();
+            let (source, document) = self.loaded[&location];
+            (source, document, location)
+        } else {
+            let loaded = loader
+                .load(&def.location, path)
+                .map_err(|e| e.to_string())?;
+            match self.loaded.get(&loaded.location) {
+                Some(&(source, document)) => (source, document, loaded.location),
+                None => {
+                    let text = vrml_parser::decode(&loaded.bytes, &vrml_parser::Options::default())
+                        .map_err(|e| format!("cannot be read: {e}"))?;
+                    let text: &'a str = self.texts.alloc(text.into_owned());
+                    let document = vrml_parser::parse(text).map_err(|e| {
+                        let (line, col) = vrml_parser::line_col(text, e.span.start);
+                        format!("does not parse ({line}:{col}: {e})")
+                    })?;
+                    let document: &'a syntax::Document<'a> = self.documents.alloc(document);
+                    self.sources.push(Source {
+                        name: loaded.location.clone(),
+                        text: text.to_string(),
+                    });
+                    let source = SourceId(self.sources.len() as u32);
+                    self.loaded
+                        .insert(loaded.location.clone(), (source, document));
+                    (source, document, loaded.location)
+                }
+            }
+        };
+        // The PROTO: the one named by the fragment, else the first (4.9.2). Its file's earlier
+        // PROTOs and EXTERNPROTOs are visible to it, so they are defined first.
+        let mut scope = Scope {
+            source,
+            location: Rc::from(location.as_str()),
+            types: Default::default(),
+            defs: HashMap::new(),
+            is: None,
+            depth: 0,
+            extern_depth: def.extern_depth + 1,
+        };
+        let mut proto = None;
+        for statement in &document.statements {
+            match statement {
+                Statement::Proto(p) => {
+                    self.define_proto(p, &mut scope);
+                    if fragment.is_none_or(|f| f == p.name.text) {
+                        if let Some(TypeDef::Proto(found)) = scope.types.find(p.name.text) {
+                            proto = Some(found.clone());
+                        }
+                        break;
+                    }
+                }
+                Statement::ExternProto(e) => self.define_externproto(e, &mut scope),
+                _ => {}
+            }
+        }
+        let proto = proto.ok_or_else(|| match fragment {
+            Some(f) => format!("{location} has no PROTO `{f}`"),
+            None => format!("{location} has no PROTO"),
+        })?;
+        // Every declared member must exist in the implementation with the same name and type
+        // (4.9), and, more safely than the spec asks, the same access kind (A12).
+        for &(access, ty, name) in &def.interface {
+            match proto.interface.iter().find(|m| m.name == name) {
+                None => {
+                    return Err(format!(
+                        "PROTO `{}` in {location} has no member `{name}`",
+                        proto.name
+                    ));
+                }
+                Some(m) if m.ty != ty || m.access != access => {
+                    return Err(format!(
+                        "`{name}` is {access} {ty} in the EXTERNPROTO but {} {} in PROTO `{}` of {location}",
+                        m.access, m.ty, proto.name
+                    ));
+                }
+                Some(_) => {}
+            }
+        }
+        Ok(proto)
+    }
+
+    /// An instance of an EXTERNPROTO that could not be loaded: its fields as given, typed by the
+    /// declared interface.
+    fn unloaded_instance(
+        &mut self,
+        def: &ExternDef<'a>,
+        index: usize,
+        node: &'a syntax::Node<'a>,
+        name: Option<&Token<'a>>,
+        scope: &mut Scope<'a, '_>,
+    ) -> Option<Binding> {
+        let at = scope.at(node.type_name.span());
+        let id = self.add(
+            Node {
+                type_name: Cow::Owned(def.name.to_string()),
+                kind: NodeKind::ExternProto(index),
+                name: name.map(|n| n.text.to_string()),
+                fields: Vec::new(),
+                location: Some(at),
+            },
+            at,
+        )?;
+        for element in &node.body {
+            match element {
+                BodyElement::Field { name, value } => self.set_field(id, name, value, scope),
+                BodyElement::Is { name, is, target } => self.connect_is(id, name, is, target, scope),
+                BodyElement::Declaration(d) => self.error(
+                    scope.at(d.access_token.span()),
+                    format!("interface declarations are allowed only in Script nodes, not in an instance of `{}`", def.name),
+                ),
+                BodyElement::Route(r) => self.route(r, scope),
+                BodyElement::Proto(p) => self.define_proto(p, scope),
+                BodyElement::ExternProto(e) => self.define_externproto(e, scope),
+            }
+        }
+        Some(Binding {
+            node: id,
+            instance: None,
+        })
+    }
+}

@@ -1,0 +1,322 @@
+//! The single semantic pass: syntax tree in, [`Scene`] out.
+//!
+//! One walk over the statements in file order does everything, because VRML's rules are all
+//! "at this point in the file": a DEF name binds from its DEF on (4.6.2), a PROTO is usable once
+//! its definition is complete (4.8), a ROUTE names nodes defined before it. The walk keeps a
+//! [`Scope`] per file and per PROTO instance: the node types visible (a persistent list, so a
+//! PROTO captures the types defined before it, ambiguity A11), the DEF names, and, inside a PROTO
+//! body, the instance's interface values for IS.
+//!
+//! Errors are collected, not thrown: the walk goes on after an error so that one run reports
+//! every error in the file (a node that fails is left out, a field that fails keeps its default).
+
+mod externproto;
+mod fields;
+mod native;
+mod node;
+mod proto;
+mod route;
+
+use crate::error::{Diagnostic, ResolveError, Source};
+use crate::scene::{Location, Node, NodeId, NodeKind, Scene, SourceId};
+use crate::{Options, Resolved};
+use proto::{InstanceInfo, IsEnv, TypeDef};
+use std::collections::{HashMap, HashSet};
+use std::rc::Rc;
+use typed_arena::Arena;
+use vrml_parser::{Document, NodeStatement, Severity, Span, Statement};
+
+/// Resolve a parsed document into a scene. `options.loader` fetches EXTERNPROTO files, relative
+/// to `options.location` (the document's own location as the loader understands it).
+pub fn resolve(document: &Document<'_>, options: &Options<'_>) -> Result<Resolved, ResolveError> {
+    let texts = Arena::new();
+    let documents = Arena::new();
+    let mut r = Resolver {
+        options,
+        scene: Scene::default(),
+        diagnostics: Vec::new(),
+        texts: &texts,
+        documents: &documents,
+        sources: Vec::new(),
+        loaded: HashMap::new(),
+        expanding: Vec::new(),
+        route_set: HashSet::new(),
+        node_budget_reported: false,
+    };
+    let mut scope = Scope::file(SourceId(0), Rc::from(options.location));
+    let roots = r.statements(&document.statements, &mut scope, true);
+    r.scene.roots = roots;
+    let Resolver {
+        scene,
+        diagnostics,
+        sources,
+        ..
+    } = r;
+    let strict = options.strict;
+    let (errors, warnings): (Vec<_>, Vec<_>) = diagnostics
+        .into_iter()
+        .partition(|d| d.is_error() || strict);
+    let errors: Vec<Diagnostic> = errors
+        .into_iter()
+        .map(|d| Diagnostic {
+            severity: Severity::Error,
+            ..d
+        })
+        .collect();
+    if errors.is_empty() {
+        Ok(Resolved {
+            scene,
+            warnings,
+            sources,
+        })
+    } else {
+        Err(ResolveError {
+            errors,
+            warnings,
+            sources,
+        })
+    }
+}
+
+/// A DEF name's meaning: the node (for a PROTO instance, the node it expanded to) and, for an
+/// instance, its interface connections, through which ROUTEs are rewired.
+#[derive(Clone)]
+pub(crate) struct Binding {
+    pub node: NodeId,
+    pub instance: Option<Rc<InstanceInfo>>,
+}
+
+/// The node types visible at a point: a persistent list, newest first, so that each PROTO can
+/// keep the list as it was when it was defined.
+#[derive(Clone, Default)]
+pub(crate) struct Types<'a>(Option<Rc<TypeEntry<'a>>>);
+
+pub(crate) struct TypeEntry<'a> {
+    name: &'a str,
+    def: TypeDef<'a>,
+    parent: Types<'a>,
+}
+
+impl<'a> Types<'a> {
+    fn find(&self, name: &str) -> Option<&TypeDef<'a>> {
+        let mut at = self.0.as_deref();
+        while let Some(entry) = at {
+            if entry.name == name {
+                return Some(&entry.def);
+            }
+            at = entry.parent.0.as_deref();
+        }
+        None
+    }
+
+    fn with(&self, name: &'a str, def: TypeDef<'a>) -> Types<'a> {
+        Types(Some(Rc::new(TypeEntry {
+            name,
+            def,
+            parent: self.clone(),
+        })))
+    }
+}
+
+/// One naming scope (4.6.2): a file, or one PROTO instance's copy of the body.
+pub(crate) struct Scope<'a, 'e> {
+    /// The file the statements come from.
+    pub source: SourceId,
+    /// Its location, the base for relative EXTERNPROTO URLs.
+    pub location: Rc<str>,
+    pub types: Types<'a>,
+    pub defs: HashMap<&'a str, Binding>,
+    /// Inside a PROTO body: the instance's interface, for IS.
+    pub is: Option<&'e mut IsEnv<'a>>,
+    /// How many PROTO instances enclose this scope.
+    pub depth: usize,
+    /// How many EXTERNPROTO files enclose this scope.
+    pub extern_depth: usize,
+}
+
+impl<'a, 'e> Scope<'a, 'e> {
+    fn file(source: SourceId, location: Rc<str>) -> Scope<'a, 'e> {
+        Scope {
+            source,
+            location,
+            types: Types::default(),
+            defs: HashMap::new(),
+            is: None,
+            depth: 0,
+            extern_depth: 0,
+        }
+    }
+
+    pub fn at(&self, span: Span) -> Location {
+        Location {
+            source: self.source,
+            span,
+        }
+    }
+}
+
+pub(crate) struct Resolver<'a, 'o> {
+    pub options: &'o Options<'o>,
+    pub scene: Scene,
+    pub diagnostics: Vec<Diagnostic>,
+    /// Texts of loaded EXTERNPROTO files, and their syntax trees: they live as long as the pass.
+    pub texts: &'a Arena<String>,
+    pub documents: &'a Arena<Document<'a>>,
+    /// Loaded files, for diagnostics (SourceId n is entry n - 1).
+    pub sources: Vec<Source>,
+    /// Each loaded file once, by location: its source id and document.
+    pub loaded: HashMap<String, (SourceId, &'a Document<'a>)>,
+    /// The PROTOs whose instances are being expanded right now (by address), innermost last: a
+    /// PROTO met again inside its own expansion is recursive (4.8.3), which only EXTERNPROTO
+    /// files referring to each other can bring about (the PROTO's own name is not in scope in
+    /// its body).
+    pub expanding: Vec<usize>,
+    pub route_set: HashSet<crate::scene::Route>,
+    node_budget_reported: bool,
+}
+
+impl<'a> Resolver<'a, '_> {
+    pub fn error(&mut self, location: Location, message: String) {
+        self.diagnostics.push(Diagnostic {
+            severity: Severity::Error,
+            message,
+            location,
+            labels: Vec::new(),
+        });
+    }
+
+    pub fn error_with(
+        &mut self,
+        location: Location,
+        message: String,
+        labels: Vec<(Location, String)>,
+    ) {
+        self.diagnostics.push(Diagnostic {
+            severity: Severity::Error,
+            message,
+            location,
+            labels,
+        });
+    }
+
+    pub fn warn(&mut self, location: Location, message: String) {
+        self.diagnostics.push(Diagnostic {
+            severity: Severity::Warning,
+            message,
+            location,
+            labels: Vec::new(),
+        });
+    }
+
+    /// Add a node to the arena, within `Options::max_nodes` (an expansion bomb stops here).
+    pub fn add(&mut self, node: Node, at: Location) -> Option<NodeId> {
+        if self.scene.nodes.len() >= self.options.max_nodes {
+            if !self.node_budget_reported {
+                self.node_budget_reported = true;
+                self.error(
+                    at,
+                    format!(
+                        "the scene has more than {} nodes (Options::max_nodes); stopped here",
+                        self.options.max_nodes
+                    ),
+                );
+            }
+            return None;
+        }
+        let id = NodeId(self.scene.nodes.len() as u32);
+        self.scene.nodes.push(node);
+        Some(id)
+    }
+
+    /// Whether the node budget is spent (then the walk stops early).
+    pub fn exhausted(&self) -> bool {
+        self.node_budget_reported
+    }
+
+    /// Resolve statements in order; returns the nodes they make (the roots of this scope).
+    /// `top`: these are a file's root statements, which must be children nodes (4.4.1).
+    pub fn statements(
+        &mut self,
+        statements: &'a [Statement<'a>],
+        scope: &mut Scope<'a, '_>,
+        top: bool,
+    ) -> Vec<NodeId> {
+        let mut roots = Vec::new();
+        for statement in statements {
+            if self.exhausted() {
+                break;
+            }
+            match statement {
+                Statement::Node(ns) => {
+                    if let Some(id) = self.node_statement(ns, scope) {
+                        if top {
+                            self.check_root(id, ns, scope);
+                        }
+                        roots.push(id);
+                    }
+                }
+                Statement::Proto(p) => self.define_proto(p, scope),
+                Statement::ExternProto(e) => self.define_externproto(e, scope),
+                Statement::Route(r) => self.route(r, scope),
+                Statement::X3d(x) => self.warn(
+                    scope.at(x.keyword.span()),
+                    format!("X3D statement `{}` has no meaning in VRML97; it is left out of the resolved scene", x.keyword.text),
+                ),
+            }
+        }
+        roots
+    }
+
+    /// `node`, `DEF name node` or `USE name`.
+    pub fn node_statement(
+        &mut self,
+        statement: &'a NodeStatement<'a>,
+        scope: &mut Scope<'a, '_>,
+    ) -> Option<NodeId> {
+        match statement {
+            NodeStatement::Use { name, .. } => {
+                match scope.defs.get(name.text) {
+                    Some(binding) => Some(binding.node),
+                    None => {
+                        self.error(
+                        scope.at(name.span()),
+                        format!("USE `{}` names no node: there is no DEF `{}` before it in this scope", name.text, name.text),
+                    );
+                        None
+                    }
+                }
+            }
+            NodeStatement::Node(node) => self.node(node, None, scope).map(|b| b.node),
+            NodeStatement::Def { name, node, .. } => {
+                let binding = self.node(node, Some(name), scope)?;
+                let id = binding.node;
+                scope.defs.insert(name.text, binding);
+                Some(id)
+            }
+        }
+    }
+
+    /// Root nodes shall be children nodes (4.4.1).
+    fn check_root(&mut self, id: NodeId, statement: &NodeStatement<'a>, scope: &Scope<'a, '_>) {
+        if let Some(class) = self.class_of(id) {
+            if !crate::nodes::fits(class, crate::nodes::NodeClass::CHILDREN) {
+                let node = &self.scene.nodes[id.index()];
+                let message = format!(
+                    "a {} node cannot be a root node: the root nodes of a file must be children nodes (4.4.1)",
+                    node.type_name
+                );
+                self.error(scope.at(statement.first().span()), message);
+            }
+        }
+    }
+
+    /// The class of a resolved node for context checks; `None` when unknown (unknown node types,
+    /// unloaded EXTERNPROTOs), which are not checked.
+    pub fn class_of(&self, id: NodeId) -> Option<crate::nodes::NodeClass> {
+        match &self.scene.nodes[id.index()].kind {
+            NodeKind::Builtin(iface) => Some(iface.class),
+            NodeKind::Script(_) => Some(crate::nodes::NodeClass::CHILDREN),
+            NodeKind::ExternProto(_) | NodeKind::Unknown { .. } => None,
+        }
+    }
+}

@@ -1,0 +1,213 @@
+//! Node statements: built-in nodes, Script nodes, and node types nobody declared.
+
+use super::proto::TypeDef;
+use super::{Binding, Resolver, Scope};
+use crate::nodes::{self, NodeInterface};
+use crate::scene::{Declaration, Field, Node, NodeKind};
+use crate::typing::default_value;
+use crate::value::FieldValue;
+use std::borrow::Cow;
+use vrml_parser::{self as syntax, AccessKind, BodyElement, DeclarationInit, Token};
+
+impl<'a> Resolver<'a, '_> {
+    /// A node: a PROTO or EXTERNPROTO instance, a native, a built-in, or an unknown type.
+    pub fn node(
+        &mut self,
+        node: &'a syntax::Node<'a>,
+        def: Option<&Token<'a>>,
+        scope: &mut Scope<'a, '_>,
+    ) -> Option<Binding> {
+        let type_name = node.type_name();
+        // Declared types shadow built-ins (a PROTO named like a built-in is reported where it is
+        // declared, ambiguity A9).
+        if let Some(def_type) = scope.types.find(type_name).cloned() {
+            return match def_type {
+                TypeDef::Proto(proto) => self.instance(&proto, node, def, scope),
+                TypeDef::Extern(extern_) => self.extern_instance(&extern_, node, def, scope),
+            };
+        }
+        if let Some(native) =
+            crate::native::wiring::native_kind(type_name).filter(|_| self.options.natives)
+        {
+            return self.native(native, None, node, def, scope);
+        }
+        match nodes::builtin(type_name) {
+            Some(iface) => self.builtin(iface, node, def, scope),
+            None => self.unknown(node, def, scope),
+        }
+    }
+
+    /// A built-in node (Script included: its declarations are members too).
+    fn builtin(
+        &mut self,
+        iface: &'static NodeInterface,
+        node: &'a syntax::Node<'a>,
+        def: Option<&Token<'a>>,
+        scope: &mut Scope<'a, '_>,
+    ) -> Option<Binding> {
+        let at = scope.at(node.type_name.span());
+        let is_script = iface.name == "Script";
+        let kind = if is_script {
+            NodeKind::Script(Vec::new())
+        } else {
+            NodeKind::Builtin(iface)
+        };
+        let id = self.add(
+            Node {
+                type_name: Cow::Borrowed(iface.name),
+                kind,
+                name: def.map(|d| d.text.to_string()),
+                fields: builtin_fields(iface),
+                location: Some(at),
+            },
+            at,
+        )?;
+        // A DEF name is in scope from the DEF on, inside the node itself too (4.6.2): a Script
+        // may hold itself in an SFNode field.
+        if let Some(def) = def {
+            scope.defs.insert(
+                def.text,
+                Binding {
+                    node: id,
+                    instance: None,
+                },
+            );
+        }
+        for element in &node.body {
+            match element {
+                BodyElement::Field { name, value } => self.set_field(id, name, value, scope),
+                BodyElement::Is { name, is, target } => {
+                    self.connect_is(id, name, is, target, scope)
+                }
+                BodyElement::Declaration(d) if is_script => self.script_declaration(id, d, scope),
+                BodyElement::Declaration(d) => self.error(
+                    scope.at(d.access_token.span()),
+                    format!(
+                        "interface declarations are allowed only in Script nodes (6.40), not in {}",
+                        iface.name
+                    ),
+                ),
+                BodyElement::Route(r) => self.route(r, scope),
+                BodyElement::Proto(p) => self.define_proto(p, scope),
+                BodyElement::ExternProto(e) => self.define_externproto(e, scope),
+            }
+        }
+        Some(Binding {
+            node: id,
+            instance: None,
+        })
+    }
+
+    /// `eventIn T name`, `field T name value`, `eventOut T name IS x` in a Script body.
+    fn script_declaration(
+        &mut self,
+        id: crate::NodeId,
+        d: &'a syntax::Declaration<'a>,
+        scope: &mut Scope<'a, '_>,
+    ) {
+        let Some(ty) = d.field_type else {
+            self.error(
+                scope.at(d.type_token.span()),
+                format!(
+                    "`{}` is not a VRML97 field type; a Script field cannot have it",
+                    d.type_token.text
+                ),
+            );
+            return;
+        };
+        if d.access == AccessKind::ExposedField {
+            self.error(
+                scope.at(d.access_token.span()),
+                "a Script node cannot declare an exposedField (6.40): declare a field, an eventIn or an eventOut".into(),
+            );
+            return;
+        }
+        let name = d.name.text;
+        if self.member(id, name, super::fields::Dir::Any).is_some() {
+            self.error(
+                scope.at(d.name.span()),
+                format!("`{name}` is declared twice in this Script node"),
+            );
+            return;
+        }
+        if let NodeKind::Script(decls) = &mut self.scene.nodes[id.index()].kind {
+            decls.push(Declaration {
+                access: d.access,
+                ty,
+                name: name.to_string(),
+            });
+        }
+        match &d.init {
+            DeclarationInit::Value(value) => {
+                if let Some(value) = self.value(ty, value, scope, Some((id, name))) {
+                    self.scene.nodes[id.index()].fields.push(Field {
+                        name: Cow::Owned(name.to_string()),
+                        value,
+                        given: true,
+                    });
+                }
+            }
+            DeclarationInit::Is { is, target } => {
+                if d.access.has_value() {
+                    let initial = FieldValue::initial(ty);
+                    self.scene.nodes[id.index()].fields.push(Field {
+                        name: Cow::Owned(name.to_string()),
+                        value: initial,
+                        given: true,
+                    });
+                }
+                self.connect_is(id, &d.name, is, target, scope);
+            }
+            DeclarationInit::None => {}
+        }
+    }
+
+    /// A node type that is neither built-in nor declared: kept as written, with a warning.
+    fn unknown(
+        &mut self,
+        node: &'a syntax::Node<'a>,
+        def: Option<&Token<'a>>,
+        scope: &mut Scope<'a, '_>,
+    ) -> Option<Binding> {
+        let at = scope.at(node.type_name.span());
+        self.warn(
+            at,
+            format!(
+                "unknown node type `{}`: neither a VRML97 node nor declared in this file; kept as written",
+                node.type_name()
+            ),
+        );
+        let full = node.to_string();
+        let text = full[node.type_name.pre.len()..].to_string();
+        let id = self.add(
+            Node {
+                type_name: Cow::Owned(node.type_name().to_string()),
+                kind: NodeKind::Unknown { text },
+                name: def.map(|d| d.text.to_string()),
+                fields: Vec::new(),
+                location: Some(at),
+            },
+            at,
+        )?;
+        Some(Binding {
+            node: id,
+            instance: None,
+        })
+    }
+}
+
+/// The fields of a built-in node with their defaults (4.8: a field not given has its default).
+pub(crate) fn builtin_fields(iface: &'static NodeInterface) -> Vec<Field> {
+    iface
+        .members
+        .iter()
+        .filter(|m| m.access.has_value())
+        .map(|m| Field {
+            name: Cow::Borrowed(m.name),
+            value: default_value(iface, m.name)
+                .cloned()
+                .unwrap_or_else(|| FieldValue::initial(m.ty)),
+            given: false,
+        })
+        .collect()
+}

@@ -1,0 +1,453 @@
+//! PROTO definitions, instances and IS (4.8).
+//!
+//! An instance is expanded by resolving the PROTO body again, in a fresh scope, with the
+//! instance's interface values at hand for IS: each instance is "a complete copy of the body"
+//! (4.8.3). The first body node is the instance; the other body nodes exist and run, and go to
+//! [`crate::Scene::hidden`]. IS connections of events are recorded so that ROUTEs to and from
+//! the instance can be rewired to the body nodes they reach.
+
+use super::externproto::ExternDef;
+use super::fields::{Dir, find};
+use super::{Binding, Resolver, Scope, Types};
+use crate::native::wiring::NativeKind;
+use crate::scene::{Name, NodeId, SourceId};
+use crate::value::FieldValue;
+use std::collections::{HashMap, HashSet};
+use std::rc::Rc;
+use vrml_parser::{self as syntax, AccessKind, BodyElement, FieldType, Span, Token, Value};
+
+/// What a declared node type name stands for.
+#[derive(Clone)]
+pub(crate) enum TypeDef<'a> {
+    Proto(Rc<ProtoDef<'a>>),
+    Extern(Rc<ExternDef<'a>>),
+}
+
+/// One member of a PROTO interface.
+pub(crate) struct IfaceMember<'a> {
+    pub access: AccessKind,
+    pub ty: FieldType,
+    pub name: &'a str,
+    /// The default as written (fields and exposedFields).
+    pub default: Option<&'a Value<'a>>,
+    /// The default typed once at the declaration, for types other than SFNode/MFNode (node
+    /// defaults are resolved anew for each instance: each instance is an independent copy).
+    pub typed: Option<FieldValue>,
+}
+
+/// A PROTO definition, with the node types visible where it was defined.
+pub(crate) struct ProtoDef<'a> {
+    pub name: &'a str,
+    pub name_span: Span,
+    pub syntax: &'a syntax::Proto<'a>,
+    pub interface: Vec<IfaceMember<'a>>,
+    /// The types defined before this PROTO (it cannot instantiate itself, 4.8.3).
+    pub types: Types<'a>,
+    pub source: SourceId,
+    pub location: Rc<str>,
+    pub extern_depth: usize,
+    /// A native implementation takes over instances (TriangleGrid, FractMountain).
+    pub native: Option<NativeKind>,
+}
+
+impl ProtoDef<'_> {
+    pub fn members(&self) -> impl Iterator<Item = (AccessKind, FieldType, &str)> + Clone {
+        self.interface.iter().map(|m| (m.access, m.ty, m.name))
+    }
+}
+
+/// The interface of the instance whose body is being resolved: what IS refers to.
+pub(crate) struct IsEnv<'a> {
+    pub proto: Rc<ProtoDef<'a>>,
+    /// The instance's value of each interface member (fields, exposedFields).
+    pub values: Vec<Option<FieldValue>>,
+    /// Interface member name -> body members connected to it by IS.
+    pub connections: HashMap<String, Vec<(NodeId, Name)>>,
+}
+
+/// What ROUTEs to and from an instance need: its interface and IS connections.
+pub(crate) struct InstanceInfo {
+    pub interface: Vec<(AccessKind, FieldType, String)>,
+    pub connections: HashMap<String, Vec<(NodeId, Name)>>,
+}
+
+/// Table 4.4: may a body member of kind `body` be connected to an interface member of kind
+/// `iface`? A body exposedField takes any kind; the others only their own kind.
+fn legal_is(body: AccessKind, iface: AccessKind) -> bool {
+    body == AccessKind::ExposedField || body == iface
+}
+
+impl<'a> Resolver<'a, '_> {
+    /// `PROTO Name [ interface ] { body }`: check the interface and make the type visible.
+    pub fn define_proto(&mut self, p: &'a syntax::Proto<'a>, scope: &mut Scope<'a, '_>) {
+        let name = p.name.text;
+        if crate::nodes::builtin(name).is_some() {
+            self.error(
+                scope.at(p.name.span()),
+                format!("PROTO `{name}` has the name of a built-in node (4.8: node type names must be unique); it shadows it from here on"),
+            );
+        }
+        let mut interface = Vec::with_capacity(p.interface.len());
+        let mut names: HashSet<&str> = HashSet::new();
+        for d in &p.interface {
+            let Some(ty) = d.field_type else {
+                self.error(
+                    scope.at(d.type_token.span()),
+                    format!("`{}` is not a VRML97 field type", d.type_token.text),
+                );
+                continue;
+            };
+            let member = d.name.text;
+            // 4.7: exposedField zzz is also set_zzz and zzz_changed; all names must be unique.
+            let clash = names.contains(member)
+                || (d.access == AccessKind::ExposedField
+                    && (names.contains(format!("set_{member}").as_str())
+                        || names.contains(format!("{member}_changed").as_str())))
+                || interface.iter().any(|m: &IfaceMember| {
+                    m.access == AccessKind::ExposedField
+                        && (member == format!("set_{}", m.name)
+                            || member == format!("{}_changed", m.name))
+                });
+            if clash {
+                self.error(
+                    scope.at(d.name.span()),
+                    format!("`{member}` conflicts with an earlier declaration of PROTO `{name}` (4.7: member names are unique, and exposedField zzz is also set_zzz and zzz_changed)"),
+                );
+                continue;
+            }
+            names.insert(member);
+            let default = match &d.init {
+                syntax::DeclarationInit::Value(v) => Some(v),
+                _ => None,
+            };
+            let typed = match default {
+                Some(v) if !ty.is_node() => self.value(ty, v, scope, None),
+                _ => None,
+            };
+            interface.push(IfaceMember {
+                access: d.access,
+                ty,
+                name: member,
+                default,
+                typed,
+            });
+        }
+        let native = crate::native::wiring::native_kind(name).filter(|_| self.options.natives);
+        let def = ProtoDef {
+            name,
+            name_span: p.name.span(),
+            syntax: p,
+            interface,
+            types: scope.types.clone(),
+            source: scope.source,
+            location: scope.location.clone(),
+            extern_depth: scope.extern_depth,
+            native,
+        };
+        scope.types = scope.types.with(name, TypeDef::Proto(Rc::new(def)));
+    }
+
+    /// An instance of `proto`: its interface values, then a fresh copy of the body.
+    pub fn instance(
+        &mut self,
+        proto: &Rc<ProtoDef<'a>>,
+        node: &'a syntax::Node<'a>,
+        def: Option<&Token<'a>>,
+        scope: &mut Scope<'a, '_>,
+    ) -> Option<Binding> {
+        let at = scope.at(node.type_name.span());
+        if let Some(native) = proto.native {
+            return self.native(native, Some(proto), node, def, scope);
+        }
+        if scope.depth >= self.options.max_proto_depth {
+            self.error(
+                at,
+                format!(
+                    "PROTO instances nested deeper than {} (Options::max_proto_depth)",
+                    self.options.max_proto_depth
+                ),
+            );
+            return None;
+        }
+        let address = Rc::as_ptr(proto) as usize;
+        if self.expanding.contains(&address) {
+            let labels = vec![(
+                crate::Location {
+                    source: proto.source,
+                    span: proto.name_span,
+                },
+                "PROTO defined here".to_string(),
+            )];
+            self.error_with(
+                at,
+                format!("PROTO `{}` instantiates itself (through EXTERNPROTO files): recursive PROTOs are illegal (4.8.3)", proto.name),
+                labels,
+            );
+            return None;
+        }
+        let mut values: Vec<Option<FieldValue>> = vec![None; proto.interface.len()];
+        // Instance members IS-connected to the enclosing PROTO's interface: (member, target).
+        let mut pending: Vec<(usize, &'a str)> = Vec::new();
+        for element in &node.body {
+            match element {
+                BodyElement::Field { name, value } => {
+                    let Some(index) = self.iface_index(proto, name, Dir::Value, scope) else { continue };
+                    let ty = proto.interface[index].ty;
+                    if let Some(v) = self.value(ty, value, scope, None) {
+                        values[index] = Some(v);
+                    }
+                }
+                BodyElement::Is { name, is, target } => {
+                    let Some(index) = self.iface_index(proto, name, Dir::Any, scope) else { continue };
+                    let m = &proto.interface[index];
+                    if let Some((value, target)) = self.is_target(m.access, m.ty, name, is, target, scope) {
+                        if m.access.has_value() {
+                            values[index] = value;
+                        }
+                        pending.push((index, target));
+                    }
+                }
+                BodyElement::Declaration(d) => self.error(
+                    scope.at(d.access_token.span()),
+                    format!("interface declarations are allowed only in Script nodes, not in an instance of PROTO `{}`", proto.name),
+                ),
+                BodyElement::Route(r) => self.route(r, scope),
+                BodyElement::Proto(p) => self.define_proto(p, scope),
+                BodyElement::ExternProto(e) => self.define_externproto(e, scope),
+            }
+        }
+        // Defaults for what the instance did not give; node defaults are copied per instance, in
+        // a scope of their own (ambiguity A11: DEFs in a default stay in that default).
+        for (index, member) in proto.interface.iter().enumerate() {
+            if values[index].is_some() || !member.access.has_value() {
+                continue;
+            }
+            values[index] = match (&member.typed, member.default) {
+                (Some(typed), _) => Some(typed.clone()),
+                (None, Some(default)) if member.ty.is_node() => {
+                    let mut fresh = Scope {
+                        source: proto.source,
+                        location: proto.location.clone(),
+                        types: proto.types.clone(),
+                        defs: HashMap::new(),
+                        is: None,
+                        depth: scope.depth + 1,
+                        extern_depth: proto.extern_depth,
+                    };
+                    self.value(member.ty, default, &mut fresh, None)
+                }
+                _ => Some(FieldValue::initial(member.ty)),
+            };
+        }
+        let mut env = IsEnv {
+            proto: proto.clone(),
+            values,
+            connections: HashMap::new(),
+        };
+        let roots = {
+            let mut body = Scope {
+                source: proto.source,
+                location: proto.location.clone(),
+                types: proto.types.clone(),
+                defs: HashMap::new(),
+                is: Some(&mut env),
+                depth: scope.depth + 1,
+                extern_depth: proto.extern_depth,
+            };
+            self.expanding.push(address);
+            let roots = self.statements(&proto.syntax.body, &mut body, false);
+            self.expanding.pop();
+            roots
+        };
+        let info = InstanceInfo {
+            interface: proto
+                .interface
+                .iter()
+                .map(|m| (m.access, m.ty, m.name.to_string()))
+                .collect(),
+            connections: env.connections,
+        };
+        // An instance inside another PROTO body, IS-connected to that PROTO's interface: routes
+        // through the outer interface reach what this instance's members reach.
+        if let Some(outer) = scope.is.as_deref_mut() {
+            for (index, target) in pending {
+                if let Some(reached) = info.connections.get(proto.interface[index].name) {
+                    outer
+                        .connections
+                        .entry(target.to_string())
+                        .or_default()
+                        .extend(reached.iter().cloned());
+                }
+            }
+        }
+        let Some((&first, rest)) = roots.split_first() else {
+            self.warn(
+                at,
+                format!(
+                    "PROTO `{}` has no node in its body: this instance is empty and left out",
+                    proto.name
+                ),
+            );
+            return None;
+        };
+        self.scene.hidden.extend_from_slice(rest);
+        if let Some(def) = def {
+            self.scene.nodes[first.index()].name = Some(def.text.to_string());
+        }
+        Some(Binding {
+            node: first,
+            instance: Some(Rc::new(info)),
+        })
+    }
+
+    /// The interface member of `proto` named by `name`, or an error.
+    fn iface_index(
+        &mut self,
+        proto: &ProtoDef<'a>,
+        name: &Token<'a>,
+        dir: Dir,
+        scope: &Scope<'a, '_>,
+    ) -> Option<usize> {
+        if let Some((_, _, found)) = find(proto.members(), name.text, dir) {
+            return proto.interface.iter().position(|m| m.name == found);
+        }
+        let message = match find(proto.members(), name.text, Dir::Any) {
+            Some((access, _, _)) => format!(
+                "`{}` is an {access} of PROTO `{}`: events have no value in a file",
+                name.text, proto.name
+            ),
+            None => format!("PROTO `{}` has no field `{}`", proto.name, name.text),
+        };
+        let labels = vec![(
+            crate::Location {
+                source: proto.source,
+                span: proto.name_span,
+            },
+            "declared here".to_string(),
+        )];
+        self.error_with(scope.at(name.span()), message, labels);
+        None
+    }
+
+    /// Check `name IS target` for a member of kind `access` and type `ty` against the enclosing
+    /// PROTO's interface. Returns the interface value (for members with values) and the target's
+    /// name, or reports the error.
+    #[allow(clippy::type_complexity)]
+    pub fn is_target(
+        &mut self,
+        access: AccessKind,
+        ty: FieldType,
+        name: &Token<'a>,
+        is: &Token<'a>,
+        target: &Token<'a>,
+        scope: &mut Scope<'a, '_>,
+    ) -> Option<(Option<FieldValue>, &'a str)> {
+        let Some(env) = scope.is.as_deref() else {
+            self.error(
+                scope.at(is.span()),
+                "IS is allowed only inside a PROTO body (4.8.3)".into(),
+            );
+            return None;
+        };
+        let proto = env.proto.clone();
+        let Some(index) = proto.interface.iter().position(|m| m.name == target.text) else {
+            let labels = vec![(
+                crate::Location {
+                    source: proto.source,
+                    span: proto.name_span,
+                },
+                "interface declared here".to_string(),
+            )];
+            self.error_with(
+                scope.at(target.span()),
+                format!(
+                    "IS `{}`: PROTO `{}` declares no such member",
+                    target.text, proto.name
+                ),
+                labels,
+            );
+            return None;
+        };
+        let m = &proto.interface[index];
+        if m.ty != ty {
+            self.error(
+                scope.at(target.span()),
+                format!(
+                    "IS connects {ty} `{}` to {} `{}`: the types must be the same (4.8.3)",
+                    name.text, m.ty, m.name
+                ),
+            );
+            return None;
+        }
+        if !legal_is(access, m.access) {
+            self.error(
+                scope.at(target.span()),
+                format!(
+                    "IS cannot connect the {access} `{}` to the interface {} `{}` (Table 4.4)",
+                    name.text, m.access, m.name
+                ),
+            );
+            return None;
+        }
+        let value = env.values[index]
+            .clone()
+            .filter(|_| access.has_value() && m.access.has_value());
+        Some((value, m.name))
+    }
+
+    /// `name IS target` in the body of a node `id` inside a PROTO body.
+    pub fn connect_is(
+        &mut self,
+        id: NodeId,
+        name: &Token<'a>,
+        is: &Token<'a>,
+        target: &Token<'a>,
+        scope: &mut Scope<'a, '_>,
+    ) {
+        if matches!(
+            self.scene.nodes[id.index()].kind,
+            crate::NodeKind::Unknown { .. }
+        ) {
+            return;
+        }
+        // The body side may be written `translation`, `set_translation` or
+        // `translation_changed` (4.8.3).
+        let member = self
+            .member(id, name.text, Dir::Any)
+            .or_else(|| self.member(id, name.text, Dir::In))
+            .or_else(|| self.member(id, name.text, Dir::Out));
+        let Some(member) = member else {
+            let type_name = self.scene.nodes[id.index()].type_name.clone();
+            self.error(
+                scope.at(name.span()),
+                format!("{type_name} has no member `{}`", name.text),
+            );
+            return;
+        };
+        let Some((value, target)) =
+            self.is_target(member.access, member.ty, name, is, target, scope)
+        else {
+            return;
+        };
+        if let Some(value) = value {
+            let node = &mut self.scene.nodes[id.index()];
+            match node.fields.iter_mut().find(|f| f.name == member.name) {
+                Some(field) => {
+                    field.value = value;
+                    field.given = true;
+                }
+                None => node.fields.push(crate::Field {
+                    name: member.name.clone(),
+                    value,
+                    given: true,
+                }),
+            }
+        }
+        if let Some(env) = scope.is.as_deref_mut() {
+            env.connections
+                .entry(target.to_string())
+                .or_default()
+                .push((id, member.name));
+        }
+    }
+}

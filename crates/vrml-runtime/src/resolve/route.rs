@@ -1,0 +1,130 @@
+//! ROUTE statements (4.10.2): bound to `(node, member)`, checked for direction and type, and
+//! rewired through PROTO instances to the body members their interface events are connected to.
+
+use super::fields::{Dir, MemberRef, find};
+use super::{Binding, Resolver, Scope};
+use crate::scene::{Name, NodeId, NodeKind, Route};
+use std::borrow::Cow;
+use vrml_parser::{self as syntax, FieldType, Token};
+
+/// One end of a route, before rewiring.
+struct End {
+    /// The body members it reaches (one for a plain node; any number through an instance).
+    targets: Vec<(NodeId, Name)>,
+    /// Its type; `None` for unknown node types, which cannot be checked.
+    ty: Option<FieldType>,
+}
+
+impl<'a> Resolver<'a, '_> {
+    /// `ROUTE a.out TO b.in`, in the scope it is written in (names defined before it).
+    pub fn route(&mut self, r: &'a syntax::Route<'a>, scope: &mut Scope<'a, '_>) {
+        let from = self.end(&r.from_node, &r.from_field, Dir::Out, scope);
+        let to = self.end(&r.to_node, &r.to_field, Dir::In, scope);
+        let (Some(from), Some(to)) = (from, to) else {
+            return;
+        };
+        if let (Some(a), Some(b)) = (from.ty, to.ty) {
+            if a != b {
+                self.error(
+                    scope.at(r.to_field.span()),
+                    format!(
+                        "ROUTE from {a} `{}.{}` to {b} `{}.{}`: the types must be the same (4.10.2)",
+                        r.from_node.text, r.from_field.text, r.to_node.text, r.to_field.text
+                    ),
+                );
+                return;
+            }
+        }
+        if from.targets.is_empty() || to.targets.is_empty() {
+            self.warn(
+                scope.at(r.keyword.span()),
+                "this ROUTE reaches no node: the PROTO interface event it names is connected to nothing by IS; left out".into(),
+            );
+        }
+        for (from_node, from_field) in &from.targets {
+            for (to_node, to_field) in &to.targets {
+                let route = Route {
+                    from: *from_node,
+                    from_field: from_field.clone(),
+                    to: *to_node,
+                    to_field: to_field.clone(),
+                };
+                // An identical route is ignored (4.10.2).
+                if self.route_set.insert(route.clone()) {
+                    self.scene.routes.push(route);
+                }
+            }
+        }
+    }
+
+    /// Resolve one end: the node name, then the event in the direction `dir`.
+    fn end(
+        &mut self,
+        node: &Token<'a>,
+        field: &Token<'a>,
+        dir: Dir,
+        scope: &Scope<'a, '_>,
+    ) -> Option<End> {
+        let Some(binding) = scope.defs.get(node.text).cloned() else {
+            self.error(
+                scope.at(node.span()),
+                format!(
+                    "ROUTE names `{}`, but there is no DEF `{}` before it in this scope",
+                    node.text, node.text
+                ),
+            );
+            return None;
+        };
+        let what = if dir == Dir::Out {
+            "eventOut"
+        } else {
+            "eventIn"
+        };
+        let Binding { node: id, instance } = binding;
+        if let Some(info) = instance {
+            let members = info.interface.iter().map(|(a, t, n)| (*a, *t, n.as_str()));
+            let Some((_, ty, name)) = find(members, field.text, dir) else {
+                self.error(
+                    scope.at(field.span()),
+                    format!(
+                        "expected an {what} of `{}`, found `{}`",
+                        node.text, field.text
+                    ),
+                );
+                return None;
+            };
+            let targets = info.connections.get(name).cloned().unwrap_or_default();
+            return Some(End {
+                targets,
+                ty: Some(ty),
+            });
+        }
+        if let NodeKind::Unknown { .. } = self.scene.nodes[id.index()].kind {
+            return Some(End {
+                targets: vec![(id, Cow::Owned(field.text.to_string()))],
+                ty: None,
+            });
+        }
+        match self.member(id, field.text, dir) {
+            Some(MemberRef { name, ty, .. }) => Some(End {
+                targets: vec![(id, name)],
+                ty: Some(ty),
+            }),
+            None => {
+                let type_name = self.scene.nodes[id.index()].type_name.clone();
+                let message = match self.member(id, field.text, Dir::Any) {
+                    Some(m) => format!(
+                        "expected an {what} of `{}`, found the {} `{}` of {type_name} (a plain field cannot be routed)",
+                        node.text, m.access, field.text
+                    ),
+                    None => format!(
+                        "expected an {what} of `{}` ({type_name}), found `{}`",
+                        node.text, field.text
+                    ),
+                };
+                self.error(scope.at(field.span()), message);
+                None
+            }
+        }
+    }
+}
