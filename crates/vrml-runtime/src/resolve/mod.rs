@@ -40,6 +40,8 @@ pub fn resolve(document: &Document<'_>, options: &Options<'_>) -> Result<Resolve
         sources: Vec::new(),
         loaded: HashMap::new(),
         expanding: Vec::new(),
+        expanding_names: Vec::new(),
+        checking: 0,
         route_set: HashSet::new(),
         node_budget_reported: false,
     };
@@ -171,6 +173,11 @@ pub(crate) struct Resolver<'a, 'o> {
     /// files referring to each other can bring about (the PROTO's own name is not in scope in
     /// its body).
     pub expanding: Vec<usize>,
+    /// Their names: a body that names its own PROTO is recursive.
+    pub expanding_names: Vec<&'a str>,
+    /// Above 0 while a PROTO body is checked at its definition: nothing made then is kept, so
+    /// natives are not generated.
+    pub checking: usize,
     pub route_set: HashSet<crate::scene::Route>,
     node_budget_reported: bool,
 }
@@ -305,7 +312,7 @@ impl<'a> Resolver<'a, '_> {
                     "a {} node cannot be a root node: the root nodes of a file must be children nodes (4.4.1)",
                     node.type_name
                 );
-                self.error(scope.at(statement.first().span()), message);
+                self.warn(scope.at(statement.first().span()), message);
             }
         }
     }

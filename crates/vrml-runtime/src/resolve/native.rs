@@ -69,6 +69,13 @@ impl<'a> Resolver<'a, '_> {
                 BodyElement::ExternProto(e) => self.define_externproto(e, scope),
             }
         }
+        if self.checking > 0 {
+            // A PROTO body checked at its definition: its nodes are thrown away.
+            return Some(Binding {
+                node: id,
+                instance: None,
+            });
+        }
         let params = &self.scene.nodes[id.index()];
         let geometry = match kind {
             NativeKind::TriangleGrid => {

@@ -31,6 +31,13 @@ impl<'a> Resolver<'a, '_> {
         {
             return self.native(native, None, node, def, scope);
         }
+        if self.expanding_names.contains(&type_name) {
+            self.error(
+                scope.at(node.type_name.span()),
+                format!("PROTO `{type_name}` is used in its own body: recursive PROTOs are illegal (4.8.3)"),
+            );
+            return None;
+        }
         match nodes::builtin(type_name) {
             Some(iface) => self.builtin(iface, node, def, scope),
             None => self.unknown(node, def, scope),

@@ -12,7 +12,7 @@ use super::{Binding, Resolver, Scope, Types};
 use crate::native::wiring::NativeKind;
 use crate::scene::{Name, NodeId, SourceId};
 use crate::value::FieldValue;
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 use std::rc::Rc;
 use vrml_parser::{self as syntax, AccessKind, BodyElement, FieldType, Span, Token, Value};
 
@@ -48,6 +48,8 @@ pub(crate) struct ProtoDef<'a> {
     pub extern_depth: usize,
     /// A native implementation takes over instances (TriangleGrid, FractMountain).
     pub native: Option<NativeKind>,
+    /// The DEF names visible where the PROTO was defined (for USE in node defaults).
+    pub defs: HashMap<&'a str, Binding>,
 }
 
 impl ProtoDef<'_> {
@@ -88,7 +90,6 @@ impl<'a> Resolver<'a, '_> {
             );
         }
         let mut interface = Vec::with_capacity(p.interface.len());
-        let mut names: HashSet<&str> = HashSet::new();
         for d in &p.interface {
             let Some(ty) = d.field_type else {
                 self.error(
@@ -98,24 +99,46 @@ impl<'a> Resolver<'a, '_> {
                 continue;
             };
             let member = d.name.text;
-            // 4.7: exposedField zzz is also set_zzz and zzz_changed; all names must be unique.
-            let clash = names.contains(member)
-                || (d.access == AccessKind::ExposedField
-                    && (names.contains(format!("set_{member}").as_str())
-                        || names.contains(format!("{member}_changed").as_str())))
-                || interface.iter().any(|m: &IfaceMember| {
-                    m.access == AccessKind::ExposedField
+            // 4.7: member names are unique, and exposedField zzz is also set_zzz and
+            // zzz_changed. X3D-era tools write `eventIn T set_zzz` next to `exposedField T zzz`
+            // (the same member twice); with the same type that is redundant, not contradictory:
+            // warn and keep the exposedField. A real clash (another type) is an error.
+            let earlier = interface.iter().position(|m: &IfaceMember| {
+                m.name == member
+                    || (m.access == AccessKind::ExposedField
                         && (member == format!("set_{}", m.name)
-                            || member == format!("{}_changed", m.name))
-                });
-            if clash {
-                self.error(
+                            || member == format!("{}_changed", m.name)))
+                    || (d.access == AccessKind::ExposedField
+                        && (m.name == format!("set_{member}")
+                            || m.name == format!("{member}_changed")))
+            });
+            if let Some(index) = earlier {
+                let other = &interface[index];
+                if other.ty != ty {
+                    self.error(
+                        scope.at(d.name.span()),
+                        format!("`{member}` ({ty}) conflicts with the {} {} `{}` declared before it in PROTO `{name}` (4.7: exposedField zzz is also set_zzz and zzz_changed)", other.access, other.ty, other.name),
+                    );
+                    continue;
+                }
+                self.warn(
                     scope.at(d.name.span()),
-                    format!("`{member}` conflicts with an earlier declaration of PROTO `{name}` (4.7: member names are unique, and exposedField zzz is also set_zzz and zzz_changed)"),
+                    format!(
+                        "`{member}` repeats the {} `{}` declared before it in PROTO `{name}`",
+                        other.access, other.name
+                    ),
                 );
-                continue;
+                if other.name == member && other.access == d.access {
+                    // The same member declared twice: the later declaration wins.
+                    interface.remove(index);
+                } else {
+                    if d.access == AccessKind::ExposedField {
+                        interface.remove(index);
+                    } else {
+                        continue;
+                    }
+                }
             }
-            names.insert(member);
             let default = match &d.init {
                 syntax::DeclarationInit::Value(v) => Some(v),
                 _ => None,
@@ -143,8 +166,13 @@ impl<'a> Resolver<'a, '_> {
             location: scope.location.clone(),
             extern_depth: scope.extern_depth,
             native,
+            defs: scope.defs.clone(),
         };
-        scope.types = scope.types.with(name, TypeDef::Proto(Rc::new(def)));
+        let def = Rc::new(def);
+        scope.types = scope.types.with(name, TypeDef::Proto(def.clone()));
+        if def.native.is_none() {
+            self.check_proto(&def, scope.depth);
+        }
     }
 
     /// An instance of `proto`: its interface values, then a fresh copy of the body.
@@ -216,56 +244,31 @@ impl<'a> Resolver<'a, '_> {
                 BodyElement::ExternProto(e) => self.define_externproto(e, scope),
             }
         }
-        // Defaults for what the instance did not give; node defaults are copied per instance, in
-        // a scope of their own (ambiguity A11: DEFs in a default stay in that default).
-        for (index, member) in proto.interface.iter().enumerate() {
-            if values[index].is_some() || !member.access.has_value() {
-                continue;
-            }
-            values[index] = match (&member.typed, member.default) {
-                (Some(typed), _) => Some(typed.clone()),
-                (None, Some(default)) if member.ty.is_node() => {
-                    let mut fresh = Scope {
-                        source: proto.source,
-                        location: proto.location.clone(),
-                        types: proto.types.clone(),
-                        defs: HashMap::new(),
-                        is: None,
-                        depth: scope.depth + 1,
-                        extern_depth: proto.extern_depth,
-                    };
-                    self.value(member.ty, default, &mut fresh, None)
-                }
-                _ => Some(FieldValue::initial(member.ty)),
-            };
-        }
-        let mut env = IsEnv {
-            proto: proto.clone(),
-            values,
-            connections: HashMap::new(),
-        };
-        let roots = {
-            let mut body = Scope {
-                source: proto.source,
-                location: proto.location.clone(),
-                types: proto.types.clone(),
-                defs: HashMap::new(),
-                is: Some(&mut env),
-                depth: scope.depth + 1,
-                extern_depth: proto.extern_depth,
-            };
-            self.expanding.push(address);
-            let roots = self.statements(&proto.syntax.body, &mut body, false);
-            self.expanding.pop();
-            roots
-        };
+        let values = self.fill_defaults(proto, values, scope.depth);
+        let before = self.diagnostics.len();
+        let (roots, connections) = self.expand(proto, values, scope.depth);
+        // What the body itself gets wrong was reported once, when the PROTO was defined
+        // (`check_proto`); each instance would only repeat it.
+        let body = proto
+            .syntax
+            .open_body
+            .span()
+            .to(proto.syntax.close_body.span());
+        let mut position = 0;
+        self.diagnostics.retain(|d| {
+            let inside = d.location.source == proto.source
+                && d.location.span.start >= body.start
+                && d.location.span.end <= body.end;
+            position += 1;
+            position <= before || !inside
+        });
         let info = InstanceInfo {
             interface: proto
                 .interface
                 .iter()
                 .map(|m| (m.access, m.ty, m.name.to_string()))
                 .collect(),
-            connections: env.connections,
+            connections,
         };
         // An instance inside another PROTO body, IS-connected to that PROTO's interface: routes
         // through the outer interface reach what this instance's members reach.
@@ -298,6 +301,96 @@ impl<'a> Resolver<'a, '_> {
             node: first,
             instance: Some(Rc::new(info)),
         })
+    }
+
+    /// The values of the interface members the instance did not give: the declared defaults. Node
+    /// defaults are resolved anew for each instance (each is an independent copy), in a scope of
+    /// their own so DEFs in one default stay in it (ambiguity A11); that scope sees the DEFs made
+    /// before the PROTO, as Castle and other browsers allow.
+    fn fill_defaults(
+        &mut self,
+        proto: &Rc<ProtoDef<'a>>,
+        mut values: Vec<Option<FieldValue>>,
+        depth: usize,
+    ) -> Vec<Option<FieldValue>> {
+        for (index, member) in proto.interface.iter().enumerate() {
+            if values[index].is_some() || !member.access.has_value() {
+                continue;
+            }
+            values[index] = match (&member.typed, member.default) {
+                (Some(typed), _) => Some(typed.clone()),
+                (None, Some(default)) if member.ty.is_node() => {
+                    let mut fresh = Scope {
+                        source: proto.source,
+                        location: proto.location.clone(),
+                        types: proto.types.clone(),
+                        defs: proto.defs.clone(),
+                        is: None,
+                        depth: depth + 1,
+                        extern_depth: proto.extern_depth,
+                    };
+                    self.value(member.ty, default, &mut fresh, None)
+                }
+                _ => Some(FieldValue::initial(member.ty)),
+            };
+        }
+        values
+    }
+
+    /// Resolve a fresh copy of the body with the interface `values`: the nodes it makes (the
+    /// first is the instance) and the IS connections of its members.
+    #[allow(clippy::type_complexity)]
+    fn expand(
+        &mut self,
+        proto: &Rc<ProtoDef<'a>>,
+        values: Vec<Option<FieldValue>>,
+        depth: usize,
+    ) -> (Vec<NodeId>, HashMap<String, Vec<(NodeId, Name)>>) {
+        let mut env = IsEnv {
+            proto: proto.clone(),
+            values,
+            connections: HashMap::new(),
+        };
+        let roots = {
+            let mut body = Scope {
+                source: proto.source,
+                location: proto.location.clone(),
+                types: proto.types.clone(),
+                defs: HashMap::new(),
+                is: Some(&mut env),
+                depth: depth + 1,
+                extern_depth: proto.extern_depth,
+            };
+            self.expanding.push(Rc::as_ptr(proto) as usize);
+            self.expanding_names.push(proto.name);
+            let roots = self.statements(&proto.syntax.body, &mut body, false);
+            self.expanding.pop();
+            self.expanding_names.pop();
+            roots
+        };
+        (roots, env.connections)
+    }
+
+    /// Check a PROTO body once, where it is defined, even if nothing instantiates it: expand it
+    /// with the default values and throw the nodes away, keeping the diagnostics.
+    fn check_proto(&mut self, proto: &Rc<ProtoDef<'a>>, depth: usize) {
+        if depth >= self.options.max_proto_depth {
+            return;
+        }
+        let mark = (
+            self.scene.nodes.len(),
+            self.scene.hidden.len(),
+            self.scene.routes.len(),
+        );
+        self.checking += 1;
+        let values = self.fill_defaults(proto, vec![None; proto.interface.len()], depth);
+        self.expand(proto, values, depth);
+        self.checking -= 1;
+        self.scene.nodes.truncate(mark.0);
+        self.scene.hidden.truncate(mark.1);
+        for route in self.scene.routes.drain(mark.2..) {
+            self.route_set.remove(&route);
+        }
     }
 
     /// The interface member of `proto` named by `name`, or an error.
