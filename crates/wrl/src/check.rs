@@ -1,5 +1,6 @@
 //! `wrl check FILE...`
 
+use crate::resolve::{ResolveArgs, report, resolve};
 use crate::{Outcome, io};
 use vrml_parser::Options;
 
@@ -12,6 +13,11 @@ pub struct Args {
     /// Read files whose text is not UTF-8 (Latin-1, Shift-JIS) by replacing the bad bytes.
     #[arg(long)]
     lossy: bool,
+    /// Check the syntax only (no node types, values, PROTOs or ROUTEs).
+    #[arg(long)]
+    syntax: bool,
+    #[command(flatten)]
+    resolve: ResolveArgs,
 }
 
 /// Check every file, print its diagnostics, return the worst outcome.
@@ -24,20 +30,42 @@ pub fn run(args: &Args) -> Outcome {
     for path in &args.files {
         let outcome = match io::read(path, &options) {
             Err(outcome) => outcome,
-            Ok(input) => match vrml_parser::parse_with(&input.text, &options) {
-                Ok(document) => {
-                    for warning in &document.warnings {
-                        eprint!("{}", warning.render(&input.text, &input.name));
-                    }
-                    Outcome::Clean
-                }
-                Err(error) => {
-                    eprint!("{}", error.render(&input.text, &input.name));
-                    Outcome::Errors
-                }
-            },
+            Ok(input) => check(&input, args, &options),
         };
         worst = worst.max(outcome);
     }
     worst
+}
+
+fn check(input: &io::Input, args: &Args, options: &Options) -> Outcome {
+    let document = match vrml_parser::parse_with(&input.text, options) {
+        Ok(document) => document,
+        Err(error) => {
+            eprint!("{}", error.render(&input.text, &input.name));
+            return Outcome::Errors;
+        }
+    };
+    for warning in &document.warnings {
+        eprint!("{}", warning.render(&input.text, &input.name));
+    }
+    if args.syntax {
+        return Outcome::Clean;
+    }
+    match resolve(input, &document, &args.resolve) {
+        Ok(resolved) => {
+            report(input, &resolved.warnings, &resolved.sources);
+            Outcome::Clean
+        }
+        Err(e) => {
+            report(input, &e.errors, &e.sources);
+            report(input, &e.warnings, &e.sources);
+            eprintln!(
+                "{}: {} error(s), {} warning(s)",
+                input.name,
+                e.errors.len(),
+                e.warnings.len()
+            );
+            Outcome::Errors
+        }
+    }
 }

@@ -6,8 +6,10 @@
 #![forbid(unsafe_code)]
 
 mod check;
+mod expand;
 mod fmt;
 mod io;
+mod resolve;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -22,11 +24,19 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Check files for errors and print them as `path:line:col: error: message` with the line.
+    /// Check files: syntax, node types, field values, DEF/USE, PROTOs, EXTERNPROTOs, ROUTEs.
     ///
+    /// Prints every error and warning as `path:line:col: error: message` with the source line.
     /// Reads .wrl, .wrl.gz and .wrz (gzip is recognised by its content). Exits 0 when every file
     /// is clean (warnings allowed), 1 when any has an error, 2 on I/O errors.
     Check(check::Args),
+    /// Write the resolved scene: PROTOs and EXTERNPROTOs expanded, native TriangleGrid and
+    /// FractMountain generated, defaults left out, DEF names only where a node is shared or routed.
+    ///
+    /// Writes to standard output, or to OUT (gzip-compressed when OUT ends in .gz or .wrz).
+    /// EXTERNPROTO files are read only from the input's directory tree (or --root), never from
+    /// the network; one that cannot be loaded is kept, with a warning.
+    Expand(expand::Args),
     /// Print a file in the canonical form: one field per line, two-space indentation, numbers
     /// as written and wrapped to 80 columns, comments kept.
     ///
@@ -51,6 +61,7 @@ fn main() -> ExitCode {
     let outcome = match cli.command {
         Command::Check(args) => check::run(&args),
         Command::Fmt(args) => fmt::run(&args),
+        Command::Expand(args) => expand::run(&args),
     };
     ExitCode::from(outcome as u8)
 }

@@ -109,15 +109,7 @@ impl<'a> Resolver<'a, '_> {
         scope: &mut Scope<'a, '_>,
     ) {
         let Some(member) = self.member(id, name.text, Dir::Value) else {
-            let type_name = self.scene.nodes[id.index()].type_name.clone();
-            let message = match self.member(id, name.text, Dir::Any) {
-                Some(m) => format!(
-                    "`{}` is an {} of {type_name}: events have no value in a file (they can only be connected with IS or ROUTE)",
-                    name.text, m.access
-                ),
-                None => format!("{type_name} has no field `{}`", name.text),
-            };
-            self.error(scope.at(name.span()), message);
+            self.no_such_field(id, name, value, scope);
             return;
         };
         let Some(typed) = self.value(member.ty, value, scope, Some((id, &member.name))) else {
@@ -140,6 +132,46 @@ impl<'a> Resolver<'a, '_> {
                 value: typed,
                 given: true,
             }),
+        }
+    }
+
+    /// Report `name value` where `name` is not a field of node `id`: an event (then the value is
+    /// what should not be there: OpenVRML says "expected IS"), or nothing at all.
+    fn no_such_field(
+        &mut self,
+        id: NodeId,
+        name: &Token<'a>,
+        value: &'a Value<'a>,
+        scope: &Scope<'a, '_>,
+    ) {
+        let type_name = self.scene.nodes[id.index()].type_name.clone();
+        let event = self
+            .member(id, name.text, Dir::Any)
+            .map(|m| m.access)
+            .or_else(|| {
+                self.member(id, name.text, Dir::In)
+                    .map(|_| AccessKind::EventIn)
+            })
+            .or_else(|| {
+                self.member(id, name.text, Dir::Out)
+                    .map(|_| AccessKind::EventOut)
+            });
+        match event {
+            Some(access) => {
+                let message = format!(
+                    "`{}` is an {access} of {type_name}: events take no value in a file, only IS or ROUTE",
+                    name.text
+                );
+                let labels = vec![(
+                    scope.at(name.span()),
+                    format!("the {access} `{}`", name.text),
+                )];
+                self.error_with(scope.at(value.first().span()), message, labels);
+            }
+            None => self.error(
+                scope.at(name.span()),
+                format!("{type_name} has no field `{}`", name.text),
+            ),
         }
     }
 

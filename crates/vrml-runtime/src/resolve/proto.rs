@@ -244,14 +244,14 @@ impl<'a> Resolver<'a, '_> {
                 BodyElement::ExternProto(e) => self.define_externproto(e, scope),
             }
         }
-        let values = self.fill_defaults(proto, values, scope.depth);
         let before = self.diagnostics.len();
+        let values = self.fill_defaults(proto, values, scope.depth);
         let (roots, connections) = self.expand(proto, values, scope.depth);
-        // What the body itself gets wrong was reported once, when the PROTO was defined
+        // What the PROTO itself (interface defaults, body) gets wrong was reported once, when it was defined
         // (`check_proto`); each instance would only repeat it.
         let body = proto
             .syntax
-            .open_body
+            .keyword
             .span()
             .to(proto.syntax.close_body.span());
         let mut position = 0;
