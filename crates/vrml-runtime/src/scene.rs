@@ -51,6 +51,13 @@ pub struct Scene {
     /// EXTERNPROTOs that could not be loaded: their declarations are kept and their instances
     /// are [`NodeKind::ExternProto`] nodes.
     pub extern_protos: Vec<ExternProtoDecl>,
+    /// Fields VRML97 does not define but browsers do (X3D's `metadata`, Castle Game Engine's
+    /// extensions), given on built-in nodes: kept as written (`name value`) and printed back in
+    /// their node, so nothing is lost. Each one was warned about.
+    pub extension_fields: Vec<(NodeId, String)>,
+    /// ROUTEs naming nodes the resolver cannot see into (DEFs inside unknown node types, which
+    /// are kept verbatim): kept as written, printed after the other routes.
+    pub verbatim_routes: Vec<String>,
 }
 
 /// One node of the scene.

@@ -5,11 +5,12 @@
 //! node-valued (SFNode and MFNode hold node statements, which only the resolver can bind).
 //!
 //! A run of numbers is converted in one pass straight into the packed vector of its type
-//! (`Vec<[f32; 3]>` for MFVec3f, `Vec<i32>` for MFInt32): capacity is reserved once from a cheap
-//! count of the run's separators, no number allocates, and spans are computed only on the error
-//! path. Floats are read with `fast-float2`, whose `f32` parse is correctly rounded, so the value
-//! is the nearest `f32` to the decimal text, which is what "parse to f64, store f32" aims at
-//! (digest 1.5) without double rounding.
+//! (`Vec<[f32; 3]>` for MFVec3f, `Vec<i32>` for MFInt32): capacity is reserved once from a count
+//! in a sample of the run, no number allocates, and spans are computed only on the error path.
+//! Every float is the `f32` nearest to its decimal text, which is what "parse to f64, store
+//! f32" (digest 1.5) aims at, without its double rounding: short decimals (at most 7 digits, no
+//! exponent: nearly every coordinate in real files) take an exact fast path, and everything else
+//! goes to `fast-float2`, whose `f32` parse is correctly rounded too.
 //!
 //! Hard errors and warnings, decided per case:
 //! * Errors: a wrong count of numbers (`SFVec3f` needs exactly 3, `MFVec3f` a multiple of 3); a
@@ -502,11 +503,10 @@ fn for_each_number<T>(
         let Some((v, n)) = parse(rest) else {
             return Err(i);
         };
-        match rest.get(n) {
-            _ if n == 0 => return Err(i),
-            None => {}
-            Some(&b) if is_space(b) || b == b'#' => {}
-            Some(_) => return Err(i),
+        // A number ends at trivia or at the end of the run (`1.5x`, `0x1F` in a float type and
+        // `1.5` in an integer type stop early, on a byte that is neither).
+        if n == 0 || !rest.get(n).is_none_or(|&b| is_space(b) || b == b'#') {
+            return Err(i);
         }
         push(v);
         count += 1;
@@ -529,10 +529,67 @@ fn run<T>(
 /// reads `inf` and `nan`, which VRML does not have: they are not finite, so they are refused too.
 #[inline(always)]
 fn parse_f32(s: &[u8]) -> Option<(f32, usize)> {
+    if let Some(short) = parse_short_f32(s) {
+        return Some(short);
+    }
     match fast_float2::parse_partial::<f32, _>(s) {
         Ok((v, n)) if v.is_finite() => Some((v, n)),
         _ => None,
     }
+}
+
+/// Powers of ten that are exact in `f32` (5^k fits 24 bits up to k = 10).
+const POW10_F32: [f32; 8] = [1.0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7];
+
+/// The common case of real files, `-9.975` or `12`: at most 7 digits and no exponent. The
+/// digits make an integer below 2^24 and the scale a power of ten of at most 10^7, both exact in
+/// `f32`, so one IEEE division gives the correctly rounded result (Clinger's fast path), the same
+/// value fast-float2 gives, with less work per number. `None` sends anything else there.
+#[inline(always)]
+fn parse_short_f32(s: &[u8]) -> Option<(f32, usize)> {
+    let (negative, mut i) = match s.first() {
+        Some(b'-') => (true, 1),
+        Some(b'+') => (false, 1),
+        _ => (false, 0),
+    };
+    let mut m: u32 = 0;
+    let int_start = i;
+    while let Some(&b) = s.get(i) {
+        let d = b.wrapping_sub(b'0');
+        if d > 9 {
+            break;
+        }
+        m = m * 10 + u32::from(d);
+        i += 1;
+        // Leave long numbers to fast-float2 early, before `m` could overflow.
+        if i - int_start > 7 {
+            return None;
+        }
+    }
+    let mut digits = i - int_start;
+    let mut scale = 0;
+    if s.get(i) == Some(&b'.') {
+        i += 1;
+        let frac_start = i;
+        while let Some(&b) = s.get(i) {
+            let d = b.wrapping_sub(b'0');
+            if d > 9 {
+                break;
+            }
+            m = m * 10 + u32::from(d);
+            i += 1;
+            if digits + (i - frac_start) > 7 {
+                return None;
+            }
+        }
+        scale = i - frac_start;
+        digits += scale;
+    }
+    if digits == 0 || matches!(s.get(i), Some(b'e' | b'E')) {
+        return None;
+    }
+    let v = m as f32 / *POW10_F32.get(scale)?;
+    Some((if negative { -v } else { v }, i))
 }
 
 /// An `f64` (A.4 `double`, SFTime).
@@ -624,17 +681,33 @@ fn parse_whole<T>(text: &str, parse: impl Fn(&[u8]) -> Option<(T, usize)>) -> Op
         .map(|(v, _)| v)
 }
 
-/// A cheap upper bound on the numbers in a value, to reserve capacity once: every number but the
-/// first of a run follows a separator, and every number and separator takes at least one byte.
-/// (Words in comments count too; they are rare.) One branch-free pass that vectorises.
+/// How many bytes at the start of a run [`estimate`] looks at.
+const SAMPLE: usize = 1 << 16;
+
+/// A cheap estimate of the numbers in a value, to reserve capacity once. In a sample at the
+/// start of each run, every number but the first follows a separator, so counting the places
+/// where a separator is followed by something else gives an upper bound (words in comments count
+/// too; they are rare); a longer run is extrapolated from its sample with a margin of 1/16, and
+/// the `Vec` grows in the rare case that falls short. Every number and separator takes at least
+/// one byte, which caps the estimate at half the length. Reading the whole run twice would cost
+/// a fifth of the typing time: memory bandwidth, not arithmetic, bounds this loop.
 fn estimate(value: &Value<'_>) -> usize {
     fn run(bytes: &[u8]) -> usize {
-        let after_space = bytes
+        let cap = bytes.len() / 2 + 1;
+        let sample = bytes.get(..SAMPLE).unwrap_or(bytes);
+        // Zipping two slices (not `skip(1)`) lets the compiler vectorise the count.
+        let after_space = sample
             .iter()
-            .zip(bytes.iter().skip(1))
-            .map(|(&a, &b)| usize::from(is_space(a) & !is_space(b)))
-            .sum::<usize>();
-        (after_space + 1).min(bytes.len() / 2 + 1)
+            .zip(sample.get(1..).unwrap_or_default())
+            .map(|(&a, &b)| u32::from(is_space(a) & !is_space(b)))
+            .sum::<u32>();
+        let in_sample = after_space as usize + 1;
+        if sample.len() == bytes.len() {
+            return in_sample.min(cap);
+        }
+        let guess = in_sample as u128 * bytes.len() as u128 / sample.len().max(1) as u128;
+        let guess = usize::try_from(guess + guess / 16).unwrap_or(cap);
+        guess.min(cap)
     }
     match value {
         Value::Numbers(token) => run(token.text.as_bytes()),
@@ -881,6 +954,50 @@ mod tests {
             };
             assert_eq!(v, text.parse::<f32>().unwrap(), "{text}");
         }
+    }
+
+    /// The short-decimal fast path gives the correctly rounded `f32` (std's parse is), and
+    /// leaves to fast-float2 what it does not take.
+    #[test]
+    fn short_floats_are_correctly_rounded() {
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        for _ in 0..200_000 {
+            let digits = 1 + (next() % 9) as usize;
+            let mut text: String = (0..digits)
+                .map(|_| char::from(b'0' + (next() % 10) as u8))
+                .collect();
+            let dot = (next() % (digits as u64 + 2)) as usize;
+            if dot <= digits {
+                text.insert(dot, '.');
+            }
+            if next() % 2 == 0 {
+                text.insert(0, '-');
+            }
+            let expected = text.parse::<f32>().ok();
+            let short = parse_short_f32(text.as_bytes());
+            if let Some((v, n)) = short {
+                assert_eq!(n, text.len(), "{text}");
+                assert_eq!(Some(v.to_bits()), expected.map(f32::to_bits), "{text}");
+            }
+            let full = parse_f32(text.as_bytes()).filter(|&(_, n)| n == text.len());
+            assert_eq!(
+                full.map(|(v, _)| v.to_bits()),
+                expected.map(f32::to_bits),
+                "{text}"
+            );
+        }
+        assert_eq!(parse_short_f32(b"12345678"), None);
+        assert_eq!(parse_short_f32(b"1.2345678"), None);
+        assert_eq!(parse_short_f32(b"1e5"), None);
+        assert_eq!(parse_short_f32(b"."), None);
+        assert_eq!(parse_short_f32(b"-.5,"), Some((-0.5, 3)));
+        assert_eq!(parse_short_f32(b"1.x"), Some((1.0, 2)));
     }
 
     #[test]
@@ -1378,7 +1495,7 @@ mod tests {
     }
 
     #[test]
-    fn estimate_is_an_upper_bound() {
+    fn estimate_is_an_upper_bound_for_short_runs() {
         for text in [
             "1",
             "1 2 3",

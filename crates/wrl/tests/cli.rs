@@ -44,19 +44,16 @@ fn stderr(o: &Output) -> String {
 
 #[test]
 fn check_exits_0_on_clean_files_and_1_with_the_error_place() {
-    let ok = wrl(
-        &[
-            "check",
-            &fixture("parse/proto.wrl"),
-            &fixture("parse/lexical.wrl"),
-        ],
-        None,
-    );
+    let clean = [
+        fixture("resolve/is-kinds.wrl"),
+        fixture("resolve/def-scopes.wrl"),
+    ];
+    let ok = wrl(&["check", &clean[0], &clean[1]], None);
     assert_eq!(ok.status.code(), Some(0), "{}", stderr(&ok));
     assert!(ok.stderr.is_empty(), "{}", stderr(&ok));
 
     let bad = fixture("parse-errors/unterminated-string.wrl");
-    let out = wrl(&["check", &fixture("parse/proto.wrl"), &bad], None);
+    let out = wrl(&["check", &clean[0], &bad], None);
     assert_eq!(out.status.code(), Some(1));
     let err = stderr(&out);
     assert!(
@@ -68,13 +65,54 @@ fn check_exits_0_on_clean_files_and_1_with_the_error_place() {
 
 #[test]
 fn check_prints_warnings_but_exits_0() {
-    let out = wrl(&["check", &fixture("parse/x3d-extensions.wrl")], None);
-    assert_eq!(out.status.code(), Some(0));
+    let out = wrl(
+        &["check", "--syntax", &fixture("parse/x3d-extensions.wrl")],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(
         stderr(&out).contains("warning: `PROFILE` is an X3D statement"),
         "{}",
         stderr(&out)
     );
+    let out = wrl(&["check", &fixture("resolve/unknown-nodes.wrl")], None);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("warning: unknown node type `CustomThing`"),
+        "{}",
+        stderr(&out)
+    );
+    // --strict turns the warning into an error.
+    let out = wrl(
+        &["check", "--strict", &fixture("resolve/unknown-nodes.wrl")],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+}
+
+#[test]
+fn check_reports_every_semantic_error_in_one_run() {
+    let out = wrl(
+        &["check", &fixture("resolve-errors/value-errors.wrl")],
+        None,
+    );
+    assert_eq!(out.status.code(), Some(1));
+    let err = stderr(&out);
+    assert!(err.matches(": error: ").count() >= 4, "{err}");
+    assert!(
+        err.contains("expected SFVec3f (3 numbers), found 2"),
+        "{err}"
+    );
+}
+
+#[test]
+fn expand_writes_a_flat_scene_that_checks_clean() {
+    let out = wrl(&["expand", &fixture("resolve/route-rewiring.wrl")], None);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(!text.contains("PROTO") && !text.contains(" IS "), "{text}");
+    let again = wrl(&["check", "-"], Some(text.as_bytes()));
+    assert_eq!(again.status.code(), Some(0), "{}", stderr(&again));
 }
 
 #[test]

@@ -10,11 +10,14 @@ use crate::native::wiring::{NativeKind, native_urn};
 use crate::scene::{Declaration, ExternProtoDecl, Node, NodeKind, SourceId};
 use std::borrow::Cow;
 use std::cell::RefCell;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::rc::Rc;
 use vrml_parser::{
     self as syntax, AccessKind, BodyElement, FieldType, Span, Statement, Token, Value,
 };
+
+/// The end of the reason given for a URL whose file is being read already.
+const CYCLE: &str = ": EXTERNPROTO files that load each other (a cycle)";
 
 /// An EXTERNPROTO declaration and what became of it.
 pub(crate) struct ExternDef<'a> {
@@ -142,10 +145,15 @@ impl<'a> Resolver<'a, '_> {
                 } else {
                     tried.join("; ")
                 };
-                self.warn(
-                    at,
-                    format!("EXTERNPROTO `{}` could not be loaded (tried {tried}); it and its instances are kept unexpanded", def.name),
-                );
+                if tried.contains(CYCLE) {
+                    // Files whose PROTOs instantiate each other: a recursive PROTO (4.8.3).
+                    self.error(at, format!("EXTERNPROTO `{}` leads back to itself (tried {tried}): recursive PROTOs are illegal (4.8.3)", def.name));
+                } else {
+                    self.warn(
+                        at,
+                        format!("EXTERNPROTO `{}` could not be loaded (tried {tried}); it and its instances are kept unexpanded", def.name),
+                    );
+                }
                 self.scene.extern_protos.push(ExternProtoDecl {
                     name: def.name.to_string(),
                     interface: def
@@ -180,63 +188,34 @@ impl<'a> Resolver<'a, '_> {
             ));
         }
         // `#Name` alone names a PROTO of the same file.
-        let (source, document, location) = if path.is_empty() && def.source.0 > 0 {
-            let location = self.sources[def.source.0 as usize - 1].name.clone();
-            let (source, document) = self.loaded[&location];
-            (source, document, location)
+        let location = if path.is_empty() && def.source.0 > 0 {
+            self.sources[def.source.0 as usize - 1].name.clone()
         } else {
             let loaded = loader
                 .load(&def.location, path)
                 .map_err(|e| e.to_string())?;
-            match self.loaded.get(&loaded.location) {
-                Some(&(source, document)) => (source, document, loaded.location),
-                None => {
-                    let text = vrml_parser::decode(&loaded.bytes, &vrml_parser::Options::default())
-                        .map_err(|e| format!("cannot be read: {e}"))?;
-                    let text: &'a str = self.texts.alloc(text.into_owned());
-                    let document = vrml_parser::parse(text).map_err(|e| {
-                        let (line, col) = vrml_parser::line_col(text, e.span.start);
-                        format!("does not parse ({line}:{col}: {e})")
-                    })?;
-                    let document: &'a syntax::Document<'a> = self.documents.alloc(document);
-                    self.sources.push(Source {
-                        name: loaded.location.clone(),
-                        text: text.to_string(),
-                    });
-                    let source = SourceId(self.sources.len() as u32);
-                    self.loaded
-                        .insert(loaded.location.clone(), (source, document));
-                    (source, document, loaded.location)
+            let location = loaded.location.clone();
+            if !self.libraries.contains_key(&location) {
+                if self.reading.contains(&location) {
+                    return Err(format!("{location} is still being read{CYCLE}"));
                 }
+                self.reading.push(location.clone());
+                let read = self.read_library(loaded, def.extern_depth + 1);
+                self.reading.pop();
+                read?;
             }
+            location
         };
-        // The PROTO: the one named by the fragment, else the first (4.9.2). Its file's earlier
-        // PROTOs and EXTERNPROTOs are visible to it, so they are defined first.
-        let mut scope = Scope {
-            source,
-            location: Rc::from(location.as_str()),
-            types: Default::default(),
-            defs: HashMap::new(),
-            is: None,
-            depth: 0,
-            extern_depth: def.extern_depth + 1,
+        let protos = self
+            .libraries
+            .get(&location)
+            .cloned()
+            .ok_or_else(|| format!("{location} is still being read{CYCLE}"))?;
+        // The PROTO: the one named by the fragment, else the first (4.9.2).
+        let proto = match fragment {
+            Some(f) => protos.iter().find(|p| p.name == f).cloned(),
+            None => protos.first().cloned(),
         };
-        let mut proto = None;
-        for statement in &document.statements {
-            match statement {
-                Statement::Proto(p) => {
-                    self.define_proto(p, &mut scope);
-                    if fragment.is_none_or(|f| f == p.name.text) {
-                        if let Some(TypeDef::Proto(found)) = scope.types.find(p.name.text) {
-                            proto = Some(found.clone());
-                        }
-                        break;
-                    }
-                }
-                Statement::ExternProto(e) => self.define_externproto(e, &mut scope),
-                _ => {}
-            }
-        }
         let proto = proto.ok_or_else(|| match fragment {
             Some(f) => format!("{location} has no PROTO `{f}`"),
             None => format!("{location} has no PROTO"),
@@ -261,6 +240,54 @@ impl<'a> Resolver<'a, '_> {
             }
         }
         Ok(proto)
+    }
+
+    /// Read a loaded file as a PROTO library: its top-level PROTOs in order, each seeing the
+    /// PROTOs, EXTERNPROTOs and DEFs before it in that file, as when the file is read alone.
+    fn read_library(&mut self, loaded: crate::Loaded, extern_depth: usize) -> Result<(), String> {
+        let text = vrml_parser::decode(&loaded.bytes, &vrml_parser::Options::default())
+            .map_err(|e| format!("cannot be read: {e}"))?;
+        let text: &'a str = self.texts.alloc(text.into_owned());
+        let document = vrml_parser::parse(text).map_err(|e| {
+            let (line, col) = vrml_parser::line_col(text, e.span.start);
+            format!("does not parse ({line}:{col}: {e})")
+        })?;
+        let document: &'a syntax::Document<'a> = self.documents.alloc(document);
+        self.sources.push(Source {
+            name: loaded.location.clone(),
+            text: text.to_string(),
+        });
+        let source = SourceId(self.sources.len() as u32);
+        let mut scope = Scope {
+            source,
+            location: Rc::from(loaded.location.as_str()),
+            types: Default::default(),
+            defs: HashMap::new(),
+            opaque: HashSet::new(),
+            is: None,
+            depth: 0,
+            extern_depth,
+        };
+        let mut protos = Vec::new();
+        for statement in &document.statements {
+            match statement {
+                Statement::Proto(p) => {
+                    self.define_proto(p, &mut scope);
+                    if let Some(TypeDef::Proto(found)) = scope.types.find(p.name.text) {
+                        protos.push(found.clone());
+                    }
+                }
+                Statement::ExternProto(e) => self.define_externproto(e, &mut scope),
+                // Its nodes are not part of the scene, but their DEFs may be used in PROTO
+                // defaults (Castle does this); they are resolved and left out of the roots.
+                Statement::Node(n) => {
+                    self.node_statement(n, &mut scope);
+                }
+                Statement::Route(_) | Statement::X3d(_) => {}
+            }
+        }
+        self.libraries.insert(loaded.location, Rc::new(protos));
+        Ok(())
     }
 
     /// An instance of an EXTERNPROTO that could not be loaded: its fields as given, typed by the

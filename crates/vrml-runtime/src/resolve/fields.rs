@@ -142,7 +142,7 @@ impl<'a> Resolver<'a, '_> {
         id: NodeId,
         name: &Token<'a>,
         value: &'a Value<'a>,
-        scope: &Scope<'a, '_>,
+        scope: &mut Scope<'a, '_>,
     ) {
         let type_name = self.scene.nodes[id.index()].type_name.clone();
         let event = self
@@ -167,6 +167,22 @@ impl<'a> Resolver<'a, '_> {
                     format!("the {access} `{}`", name.text),
                 )];
                 self.error_with(scope.at(value.first().span()), message, labels);
+            }
+            None if matches!(self.scene.nodes[id.index()].kind, NodeKind::Builtin(_))
+                && super::extensions::is_extension(&type_name, name.text) =>
+            {
+                self.warn(
+                    scope.at(name.span()),
+                    format!("`{}` is not a VRML97 field of {type_name} but a browser extension (X3D, Castle); kept as written", name.text),
+                );
+                self.scene
+                    .extension_fields
+                    .push((id, format!("{}{value}", name.text)));
+                // DEFs inside the kept text stay there: USEs and ROUTEs of them are kept as written.
+                for inner in super::node::value_defs(value) {
+                    scope.defs.remove(inner);
+                    scope.opaque.insert(inner);
+                }
             }
             None => self.error(
                 scope.at(name.span()),
@@ -293,14 +309,16 @@ impl<'a> Resolver<'a, '_> {
         scope: &Scope<'a, '_>,
         at: &Token<'a>,
     ) {
-        if let Some(class) = self.class_of(child) {
-            if !nodes::fits(class, allowed) {
-                let type_name = &self.scene.nodes[child.index()].type_name;
-                let message = format!(
-                    "a {type_name} node cannot stand in {parent}, which takes {allowed} (Table 4.3)"
-                );
-                self.error(scope.at(at.span()), message);
-            }
+        if let Some(class) = self.class_of(child)
+            && !nodes::fits(class, allowed)
+        {
+            let type_name = &self.scene.nodes[child.index()].type_name;
+            let message = format!(
+                "a {type_name} node cannot stand in {parent}, which takes {allowed} (Table 4.3)"
+            );
+            // "shall" (4.6.5), but real files break it and browsers cope: a warning, an
+            // error with `Options::strict`.
+            self.warn(scope.at(at.span()), message);
         }
     }
 }

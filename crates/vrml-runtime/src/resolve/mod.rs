@@ -10,6 +10,7 @@
 //! Errors are collected, not thrown: the walk goes on after an error so that one run reports
 //! every error in the file (a node that fails is left out, a field that fails keeps its default).
 
+mod extensions;
 mod externproto;
 mod fields;
 mod native;
@@ -38,7 +39,8 @@ pub fn resolve(document: &Document<'_>, options: &Options<'_>) -> Result<Resolve
         texts: &texts,
         documents: &documents,
         sources: Vec::new(),
-        loaded: HashMap::new(),
+        libraries: HashMap::new(),
+        reading: Vec::new(),
         expanding: Vec::new(),
         expanding_names: Vec::new(),
         checking: 0,
@@ -128,6 +130,9 @@ pub(crate) struct Scope<'a, 'e> {
     pub location: Rc<str>,
     pub types: Types<'a>,
     pub defs: HashMap<&'a str, Binding>,
+    /// Names DEFined inside nodes of unknown types, which are kept verbatim: a USE of one is
+    /// kept verbatim too, and so is a ROUTE naming one.
+    pub opaque: HashSet<&'a str>,
     /// Inside a PROTO body: the instance's interface, for IS.
     pub is: Option<&'e mut IsEnv<'a>>,
     /// How many PROTO instances enclose this scope.
@@ -143,6 +148,7 @@ impl<'a, 'e> Scope<'a, 'e> {
             location,
             types: Types::default(),
             defs: HashMap::new(),
+            opaque: HashSet::new(),
             is: None,
             depth: 0,
             extern_depth: 0,
@@ -166,8 +172,10 @@ pub(crate) struct Resolver<'a, 'o> {
     pub documents: &'a Arena<Document<'a>>,
     /// Loaded files, for diagnostics (SourceId n is entry n - 1).
     pub sources: Vec<Source>,
-    /// Each loaded file once, by location: its source id and document.
-    pub loaded: HashMap<String, (SourceId, &'a Document<'a>)>,
+    /// Each loaded file once, by location: its top-level PROTOs, in order.
+    pub libraries: HashMap<String, Rc<Vec<Rc<proto::ProtoDef<'a>>>>>,
+    /// Files being read as libraries right now (a file met again while it is read is a cycle).
+    pub reading: Vec<String>,
     /// The PROTOs whose instances are being expanded right now (by address), innermost last: a
     /// PROTO met again inside its own expansion is recursive (4.8.3), which only EXTERNPROTO
     /// files referring to each other can bring about (the PROTO's own name is not in scope in
@@ -284,6 +292,7 @@ impl<'a> Resolver<'a, '_> {
             NodeStatement::Use { name, .. } => {
                 match scope.defs.get(name.text) {
                     Some(binding) => Some(binding.node),
+                    None if scope.opaque.contains(name.text) => self.opaque_use(name, scope),
                     None => {
                         self.error(
                         scope.at(name.span()),
@@ -298,22 +307,43 @@ impl<'a> Resolver<'a, '_> {
                 let binding = self.node(node, Some(name), scope)?;
                 let id = binding.node;
                 scope.defs.insert(name.text, binding);
+                scope.opaque.remove(name.text);
                 Some(id)
             }
         }
     }
 
+    /// `USE name` of a node inside an unknown node type: kept as written, so it still refers
+    /// to that node in the output (whose verbatim text keeps the DEF).
+    fn opaque_use(
+        &mut self,
+        name: &vrml_parser::Token<'a>,
+        scope: &Scope<'a, '_>,
+    ) -> Option<NodeId> {
+        let at = scope.at(name.span());
+        let node = Node {
+            type_name: std::borrow::Cow::Borrowed("USE"),
+            kind: NodeKind::Unknown {
+                text: format!("USE {}", name.text),
+            },
+            name: None,
+            fields: Vec::new(),
+            location: Some(at),
+        };
+        self.add(node, at)
+    }
+
     /// Root nodes shall be children nodes (4.4.1).
     fn check_root(&mut self, id: NodeId, statement: &NodeStatement<'a>, scope: &Scope<'a, '_>) {
-        if let Some(class) = self.class_of(id) {
-            if !crate::nodes::fits(class, crate::nodes::NodeClass::CHILDREN) {
-                let node = &self.scene.nodes[id.index()];
-                let message = format!(
-                    "a {} node cannot be a root node: the root nodes of a file must be children nodes (4.4.1)",
-                    node.type_name
-                );
-                self.warn(scope.at(statement.first().span()), message);
-            }
+        if let Some(class) = self.class_of(id)
+            && !crate::nodes::fits(class, crate::nodes::NodeClass::CHILDREN)
+        {
+            let node = &self.scene.nodes[id.index()];
+            let message = format!(
+                "a {} node cannot be a root node: the root nodes of a file must be children nodes (4.4.1)",
+                node.type_name
+            );
+            self.warn(scope.at(statement.first().span()), message);
         }
     }
 

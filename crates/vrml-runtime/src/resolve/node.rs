@@ -130,11 +130,20 @@ impl<'a> Resolver<'a, '_> {
             return;
         }
         let name = d.name.text;
-        if self.member(id, name, super::fields::Dir::Any).is_some() {
-            self.error(
-                scope.at(d.name.span()),
-                format!("`{name}` is declared twice in this Script node"),
-            );
+        if let Some(earlier) = self.member(id, name, super::fields::Dir::Any) {
+            // The same declaration twice is redundant (FreeWRL's tests do it); another type or
+            // kind under the same name is a contradiction.
+            if earlier.ty == ty && earlier.access == d.access {
+                self.warn(scope.at(d.name.span()), format!("`{name}` is declared twice in this Script node; the first declaration is kept"));
+            } else {
+                self.error(
+                    scope.at(d.name.span()),
+                    format!(
+                        "`{name}` is declared twice in this Script node, as {} {} and as {} {ty}",
+                        earlier.access, earlier.ty, d.access
+                    ),
+                );
+            }
             return;
         }
         if let NodeKind::Script(decls) = &mut self.scene.nodes[id.index()].kind {
@@ -186,6 +195,12 @@ impl<'a> Resolver<'a, '_> {
         );
         let full = node.to_string();
         let text = full[node.type_name.pre.len()..].to_string();
+        // The DEFs inside stay inside the verbatim text; later USEs and ROUTEs of them are kept
+        // verbatim too.
+        for inner in inner_defs(node) {
+            scope.defs.remove(inner);
+            scope.opaque.insert(inner);
+        }
         let id = self.add(
             Node {
                 type_name: Cow::Owned(node.type_name().to_string()),
@@ -217,4 +232,48 @@ pub(crate) fn builtin_fields(iface: &'static NodeInterface) -> Vec<Field> {
             given: false,
         })
         .collect()
+}
+
+/// The names DEFined anywhere inside a value.
+pub(crate) fn value_defs<'a>(v: &'a syntax::Value<'a>) -> Vec<&'a str> {
+    let mut out = Vec::new();
+    value(v, &mut out);
+    out
+}
+
+/// The names DEFined anywhere inside a node's fields.
+fn inner_defs<'a>(node: &'a syntax::Node<'a>) -> Vec<&'a str> {
+    let mut out = Vec::new();
+    body(node, &mut out);
+    out
+}
+
+/// Adds the DEF names inside `v` to `out`.
+fn value<'a>(v: &'a syntax::Value<'a>, out: &mut Vec<&'a str>) {
+    match v {
+        syntax::Value::Node(statement) => statement_defs(statement, out),
+        syntax::Value::List(list) => list.items.iter().for_each(|item| value(item, out)),
+        _ => {}
+    }
+}
+fn statement_defs<'a>(statement: &'a syntax::NodeStatement<'a>, out: &mut Vec<&'a str>) {
+    if let syntax::NodeStatement::Def { name, .. } = statement {
+        out.push(name.text);
+    }
+    if let Some(node) = statement.node() {
+        body(node, out);
+    }
+}
+fn body<'a>(node: &'a syntax::Node<'a>, out: &mut Vec<&'a str>) {
+    for element in &node.body {
+        match element {
+            BodyElement::Field { value: v, .. } => value(v, out),
+            BodyElement::Declaration(d) => {
+                if let DeclarationInit::Value(v) = &d.init {
+                    value(v, out);
+                }
+            }
+            _ => {}
+        }
+    }
 }

@@ -12,7 +12,7 @@ use super::{Binding, Resolver, Scope, Types};
 use crate::native::wiring::NativeKind;
 use crate::scene::{Name, NodeId, SourceId};
 use crate::value::FieldValue;
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::rc::Rc;
 use vrml_parser::{self as syntax, AccessKind, BodyElement, FieldType, Span, Token, Value};
 
@@ -232,7 +232,9 @@ impl<'a> Resolver<'a, '_> {
                         if m.access.has_value() {
                             values[index] = value;
                         }
-                        pending.push((index, target));
+                        if !target.is_empty() {
+                            pending.push((index, target));
+                        }
                     }
                 }
                 BodyElement::Declaration(d) => self.error(
@@ -325,6 +327,7 @@ impl<'a> Resolver<'a, '_> {
                         location: proto.location.clone(),
                         types: proto.types.clone(),
                         defs: proto.defs.clone(),
+                        opaque: HashSet::new(),
                         is: None,
                         depth: depth + 1,
                         extern_depth: proto.extern_depth,
@@ -357,6 +360,7 @@ impl<'a> Resolver<'a, '_> {
                 location: proto.location.clone(),
                 types: proto.types.clone(),
                 defs: HashMap::new(),
+                opaque: HashSet::new(),
                 is: Some(&mut env),
                 depth: depth + 1,
                 extern_depth: proto.extern_depth,
@@ -443,7 +447,13 @@ impl<'a> Resolver<'a, '_> {
             return None;
         };
         let proto = env.proto.clone();
-        let Some(index) = proto.interface.iter().position(|m| m.name == target.text) else {
+        // The interface side may name an exposedField `zzz` as `set_zzz` or `zzz_changed` too.
+        let found = find(proto.members(), target.text, Dir::Any)
+            .or_else(|| find(proto.members(), target.text, Dir::In))
+            .or_else(|| find(proto.members(), target.text, Dir::Out));
+        let Some(index) =
+            found.and_then(|(_, _, n)| proto.interface.iter().position(|m| m.name == n))
+        else {
             let labels = vec![(
                 crate::Location {
                     source: proto.source,
@@ -473,14 +483,20 @@ impl<'a> Resolver<'a, '_> {
             return None;
         }
         if !legal_is(access, m.access) {
-            self.error(
+            // Table 4.4 says no; browsers (Castle, white_dune's X3D PROTOs) take the value and
+            // drop the events. So does this resolver, with a warning (an error when strict).
+            self.warn(
                 scope.at(target.span()),
                 format!(
-                    "IS cannot connect the {access} `{}` to the interface {} `{}` (Table 4.4)",
+                    "IS cannot connect the {access} `{}` to the interface {} `{}` (Table 4.4): only the value is taken, no events flow",
                     name.text, m.access, m.name
                 ),
             );
-            return None;
+            // No target: nothing to connect events to.
+            let value = env.values[index]
+                .clone()
+                .filter(|_| access.has_value() && m.access.has_value());
+            return Some((value, ""));
         }
         let value = env.values[index]
             .clone()
@@ -511,6 +527,15 @@ impl<'a> Resolver<'a, '_> {
             .or_else(|| self.member(id, name.text, Dir::Out));
         let Some(member) = member else {
             let type_name = self.scene.nodes[id.index()].type_name.clone();
+            if super::extensions::is_extension(&type_name, name.text) {
+                // A browser extension connected to the interface (`metadata IS metadata` in
+                // X3D-era PROTOs): it has no meaning in the flat VRML97 scene.
+                self.warn(
+                    scope.at(name.span()),
+                    format!("`{}` is a browser extension of {type_name}, not VRML97; its IS connection is left out", name.text),
+                );
+                return;
+            }
             self.error(
                 scope.at(name.span()),
                 format!("{type_name} has no member `{}`", name.text),
@@ -536,7 +561,7 @@ impl<'a> Resolver<'a, '_> {
                 }),
             }
         }
-        if let Some(env) = scope.is.as_deref_mut() {
+        if let Some(env) = scope.is.as_deref_mut().filter(|_| !target.is_empty()) {
             env.connections
                 .entry(target.to_string())
                 .or_default()

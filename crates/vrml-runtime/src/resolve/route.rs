@@ -18,22 +18,31 @@ struct End {
 impl<'a> Resolver<'a, '_> {
     /// `ROUTE a.out TO b.in`, in the scope it is written in (names defined before it).
     pub fn route(&mut self, r: &'a syntax::Route<'a>, scope: &mut Scope<'a, '_>) {
+        if scope.opaque.contains(r.from_node.text) || scope.opaque.contains(r.to_node.text) {
+            // It names a node inside an unknown node type, kept verbatim: so is the ROUTE.
+            let text = format!(
+                "ROUTE {}.{} TO {}.{}",
+                r.from_node.text, r.from_field.text, r.to_node.text, r.to_field.text
+            );
+            self.scene.verbatim_routes.push(text);
+            return;
+        }
         let from = self.end(&r.from_node, &r.from_field, Dir::Out, scope);
         let to = self.end(&r.to_node, &r.to_field, Dir::In, scope);
         let (Some(from), Some(to)) = (from, to) else {
             return;
         };
-        if let (Some(a), Some(b)) = (from.ty, to.ty) {
-            if a != b {
-                self.error(
-                    scope.at(r.to_field.span()),
-                    format!(
-                        "ROUTE from {a} `{}.{}` to {b} `{}.{}`: the types must be the same (4.10.2)",
-                        r.from_node.text, r.from_field.text, r.to_node.text, r.to_field.text
-                    ),
-                );
-                return;
-            }
+        if let (Some(a), Some(b)) = (from.ty, to.ty)
+            && a != b
+        {
+            self.error(
+                scope.at(r.to_field.span()),
+                format!(
+                    "ROUTE from {a} `{}.{}` to {b} `{}.{}`: the types must be the same (4.10.2)",
+                    r.from_node.text, r.from_field.text, r.to_node.text, r.to_field.text
+                ),
+            );
+            return;
         }
         if from.targets.is_empty() || to.targets.is_empty() {
             self.warn(
@@ -93,7 +102,18 @@ impl<'a> Resolver<'a, '_> {
                 );
                 return None;
             };
-            let targets = info.connections.get(name).cloned().unwrap_or_default();
+            let targets = info
+                .connections
+                .get(name)
+                .into_iter()
+                .flatten()
+                .map(
+                    |(node, member)| match self.member(*node, member, Dir::Any) {
+                        Some(m) => (*node, event_name(m.name, m.access, dir)),
+                        None => (*node, member.clone()),
+                    },
+                )
+                .collect();
             return Some(End {
                 targets,
                 ty: Some(ty),
@@ -106,8 +126,8 @@ impl<'a> Resolver<'a, '_> {
             });
         }
         match self.member(id, field.text, dir) {
-            Some(MemberRef { name, ty, .. }) => Some(End {
-                targets: vec![(id, name)],
+            Some(MemberRef { name, ty, access }) => Some(End {
+                targets: vec![(id, event_name(name, access, dir))],
                 ty: Some(ty),
             }),
             None => {
@@ -126,5 +146,15 @@ impl<'a> Resolver<'a, '_> {
                 None
             }
         }
+    }
+}
+
+/// The event name of a member as a route end: an exposedField `zzz` is written `set_zzz` as a
+/// destination and `zzz_changed` as a source (4.7), the clearer spelling of the same event.
+pub(crate) fn event_name(name: Name, access: vrml_parser::AccessKind, dir: Dir) -> Name {
+    match (access, dir) {
+        (vrml_parser::AccessKind::ExposedField, Dir::In) => Cow::Owned(format!("set_{name}")),
+        (vrml_parser::AccessKind::ExposedField, Dir::Out) => Cow::Owned(format!("{name}_changed")),
+        _ => name,
     }
 }

@@ -1,0 +1,210 @@
+//! The resolver and the resolved printer against the shared corpus (`../shared/corpus`).
+//!
+//! * every `valid` file resolves without error (EXTERNPROTOs loaded from inside the corpus
+//!   only), expands, and the expansion resolves again to the same scene (it prints the same);
+//! * every `unknown-nodes` file resolves with a warning naming its unknown node types and keeps
+//!   them in the output;
+//! * OpenVRML's suite: every `good` file resolves; every `bad` file is rejected at the place
+//!   `EXPECT.tsv` quotes from OpenVRML's own test (see `at_quoted_place`).
+
+mod common;
+
+use std::path::Path;
+use vrml_runtime::{FileLoader, Options, WriteOptions};
+
+/// `valid` files that VRML97 rejects after all, each checked by hand.
+const NOT_VALID_AFTER_ALL: &[(&str, &str)] = &[(
+    "castle-engine+demo-models/shadow_volumes/fountain.wrl",
+    "gives EditableTransform a field `rotation` its EXTERNPROTO does not declare (4.9; OpenVRML's \
+     bad/unrecognized-field.wrl is the same case)",
+)];
+
+fn resolve(
+    root: &Path,
+    path: &str,
+    strict: bool,
+) -> Option<(
+    String,
+    Result<vrml_runtime::Resolved, vrml_runtime::ResolveError>,
+)> {
+    let raw = std::fs::read(root.join(path)).ok()?;
+    let text = vrml_parser::decode(&raw, &vrml_parser::Options::default())
+        .ok()?
+        .into_owned();
+    let document = vrml_parser::parse(&text).ok()?;
+    let loader = FileLoader::new(root.to_path_buf());
+    let location = root.join(path).to_string_lossy().into_owned();
+    let options = Options {
+        strict,
+        loader: Some(&loader),
+        location: &location,
+        ..Options::default()
+    };
+    let result = vrml_runtime::resolve(&document, &options);
+    Some((text, result))
+}
+
+#[test]
+fn corpus_valid_files_resolve_expand_and_resolve_again() {
+    let Some(root) = common::corpus() else { return };
+    let (mut valid, mut unknown, mut failures) = (0, 0, Vec::new());
+    for row in common::expectations(&root) {
+        if !matches!(row.expect.as_str(), "valid" | "unknown-nodes") {
+            continue;
+        }
+        let Some((text, result)) = resolve(&root, &row.path, false) else {
+            failures.push(format!("{}: does not parse", row.path));
+            continue;
+        };
+        let expected_failure = NOT_VALID_AFTER_ALL.iter().any(|(p, _)| *p == row.path);
+        let resolved = match (result, expected_failure) {
+            (Ok(_), true) => {
+                failures.push(format!(
+                    "{}: resolved, but it is listed as not valid",
+                    row.path
+                ));
+                continue;
+            }
+            (Err(_), true) => continue,
+            (Ok(r), false) => r,
+            (Err(e), false) => {
+                let first: String = e
+                    .errors
+                    .iter()
+                    .take(3)
+                    .map(|d| d.render((&row.path, &text), &e.sources))
+                    .collect();
+                failures.push(format!(
+                    "{} ({}): {} error(s):\n{first}",
+                    row.path,
+                    row.expect,
+                    e.errors.len()
+                ));
+                continue;
+            }
+        };
+        let written = vrml_runtime::write(&resolved.scene, &WriteOptions::default());
+        if row.expect == "unknown-nodes" {
+            unknown += 1;
+            if !resolved
+                .warnings
+                .iter()
+                .any(|w| w.message.contains("unknown node type"))
+            {
+                failures.push(format!(
+                    "{}: no warning about its unknown node types",
+                    row.path
+                ));
+            }
+        } else {
+            valid += 1;
+        }
+        match vrml_parser::parse(&written) {
+            Err(e) => failures.push(format!(
+                "{}: expansion does not parse: {}",
+                row.path,
+                e.render(&written, "expansion")
+            )),
+            Ok(doc) => match vrml_runtime::resolve(&doc, &Options::default()) {
+                Err(e) => failures.push(format!(
+                    "{}: expansion does not resolve: {}",
+                    row.path,
+                    e.errors[0].render(("expansion", &written), &e.sources)
+                )),
+                Ok(again) => {
+                    let twice = vrml_runtime::write(&again.scene, &WriteOptions::default());
+                    if twice != written {
+                        failures.push(format!(
+                            "{}: the expansion resolves to another scene:\n{}",
+                            row.path,
+                            common::diff(&written, &twice)
+                        ));
+                    }
+                }
+            },
+        }
+    }
+    common::report(&format!(
+        "corpus: {valid} valid and {unknown} unknown-nodes files resolved, expanded and resolved again to the same scene; \
+         {} valid file(s) listed as not valid after all",
+        NOT_VALID_AFTER_ALL.len()
+    ));
+    assert!(
+        failures.is_empty(),
+        "{} corpus failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+    assert!(valid > 400);
+}
+
+/// The line and column OpenVRML's test quotes, from `EXPECT.tsv`'s reason text.
+fn quoted_place(reason: &str) -> Option<(usize, usize)> {
+    let at = &reason[reason.find("error at ")? + 9..];
+    let (line, rest) = at.split_once(':')?;
+    let col: String = rest.chars().take_while(char::is_ascii_digit).collect();
+    Some((line.parse().ok()?, col.parse().ok()?))
+}
+
+/// OpenVRML reports a place in its token stream: the token it failed on, or the end of it, or
+/// the end of the token before (where its lexer stood). Our error is at the same place when the
+/// quoted position is one of those three for our error's token.
+fn at_quoted_place(text: &str, span: vrml_parser::Span, quoted: (usize, usize)) -> bool {
+    let token_start = span.start;
+    let prev_end = text[..token_start]
+        .trim_end_matches([' ', '\t', '\n', '\r', ','])
+        .len();
+    [token_start, span.end, prev_end]
+        .iter()
+        .any(|&at| vrml_parser::line_col(text, at) == quoted)
+}
+
+#[test]
+fn openvrml_suite_good_resolves_and_bad_fails_at_the_quoted_place() {
+    let Some(root) = common::corpus() else { return };
+    let (mut good, mut bad, mut failures) = (0, 0, Vec::new());
+    for row in common::expectations(&root) {
+        let Some(kind) = row.path.strip_prefix("bradenmcd+openvrml/tests/vrml97/") else {
+            continue;
+        };
+        // An unknown node type is kept with a warning by design (issue: "kept verbatim"); the
+        // suite's rejection is what `strict` gives.
+        let strict = kind == "bad/unrecognized-node.wrl";
+        let Some((text, result)) = resolve(&root, &row.path, strict) else {
+            failures.push(format!("{}: does not parse", row.path));
+            continue;
+        };
+        if kind.starts_with("good/") {
+            good += 1;
+            if let Err(e) = result {
+                failures.push(format!(
+                    "{}: {}",
+                    row.path,
+                    e.errors[0].render((&row.path, &text), &e.sources)
+                ));
+            }
+            continue;
+        }
+        bad += 1;
+        match result {
+            Ok(_) => failures.push(format!("{}: accepted", row.path)),
+            Err(e) => {
+                let first = &e.errors[0];
+                if let Some(quoted) = quoted_place(&row.reason)
+                    && !at_quoted_place(&text, first.location.span, quoted)
+                {
+                    failures.push(format!(
+                        "{}: rejected at another place than {quoted:?}:\n{}",
+                        row.path,
+                        first.render((&row.path, &text), &e.sources)
+                    ));
+                }
+            }
+        }
+    }
+    common::report(&format!(
+        "openvrml suite: {good} good files resolve, {bad} bad files rejected at OpenVRML's place"
+    ));
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    assert!(good >= 10 && bad >= 10);
+}
