@@ -12,12 +12,57 @@ mod common;
 use std::path::Path;
 use vrml_runtime::{FileLoader, Options, WriteOptions};
 
-/// `valid` files that VRML97 rejects after all, each checked by hand.
-const NOT_VALID_AFTER_ALL: &[(&str, &str)] = &[(
-    "castle-engine+demo-models/shadow_volumes/fountain.wrl",
-    "gives EditableTransform a field `rotation` its EXTERNPROTO does not declare (4.9; OpenVRML's \
-     bad/unrecognized-field.wrl is the same case)",
-)];
+/// Files of the corpus (`valid` or `unknown-nodes`) that VRML97 rejects after all, each checked
+/// by hand. Most are X3D content under a VRML97 header, written by Titania; OpenVRML's bad
+/// suite rejects the same constructs, and this resolver follows VRML97 and OpenVRML there.
+const NOT_VALID_AFTER_ALL: &[(&str, &str)] = &[
+    (
+        "castle-engine+demo-models/shadow_volumes/fountain.wrl",
+        "gives EditableTransform a field `rotation` its EXTERNPROTO does not declare (4.9; OpenVRML's \
+         bad/unrecognized-field.wrl is the same case)",
+    ),
+    (
+        "castle-engine+demo-models/nurbs/errors/no_longer_supported_vrml97_amendment_nurbs/nurbs_curve_interpolators.wrl",
+        "declares an exposedField in a Script (6.40 forbids it; OpenVRML's bad/exposedfield-in-script.wrl)",
+    ),
+    (
+        "create3000+titania/Library/Tests/PROTO/RandomSwitcher_proto.wrl",
+        "exposedField in a Script (6.40)",
+    ),
+    (
+        "create3000+titania/Library/Tests/PROTO/References.wrl",
+        "exposedField in a Script (6.40)",
+    ),
+    (
+        "create3000+titania/Library/Tests/Basic/Comments.wrl",
+        "exposedField in a Script (6.40), and a USE in one PROTO default of a DEF in another (OpenVRML's \
+         bad/use-def-in-different-proto-default-value.wrl)",
+    ),
+    (
+        "create3000+titania/Library/Tests/PROTO/Particle/Particle.wrl",
+        "X3D field type SFDouble in a PROTO interface",
+    ),
+    (
+        "create3000+titania/Library/Tests/PROTO/Particle/particleEmmiter.wrl",
+        "X3D field type SFDouble",
+    ),
+    (
+        "create3000+titania/Library/Tests/PROTO/Particle/index.wrl",
+        "X3D field type SFDouble",
+    ),
+    (
+        "create3000+titania/Library/Tests/PROTO/Particle/index.T.wrl",
+        "X3D field type SFDouble",
+    ),
+    (
+        "create3000+titania/Library/Tests/Scripting/UserDefinedFields.wrl",
+        "X3D field types (SFDouble, SFColorRGBA, SFMatrix3d, ...) in a Script",
+    ),
+    (
+        "create3000+titania/Library/Tests/PROTO/GoldenSphereAnimation.wrl",
+        "ROUTEs to nodes named by X3D IMPORT statements, which VRML97 does not have",
+    ),
+];
 
 fn resolve(
     root: &Path,
@@ -86,13 +131,25 @@ fn corpus_valid_files_resolve_expand_and_resolve_again() {
         let written = vrml_runtime::write(&resolved.scene, &WriteOptions::default());
         if row.expect == "unknown-nodes" {
             unknown += 1;
-            if !resolved
-                .warnings
-                .iter()
-                .any(|w| w.message.contains("unknown node type"))
+            // They are kept: each non-standard type EXPECT.tsv names is in the output, or, when
+            // it stands only in a PROTO nobody instantiates (so it has no place in a flat
+            // scene), named in a warning.
+            let names = row.reason.strip_prefix("nonstd-nodes:").unwrap_or("");
+            for name in names
+                .split(',')
+                .filter(|n| n.chars().all(|c| c.is_alphanumeric() || c == '_') && !n.is_empty())
             {
+                let warned = resolved
+                    .warnings
+                    .iter()
+                    .any(|w| w.message.contains(&format!("`{name}`")));
+                if !written.contains(name) && !warned {
+                    failures.push(format!("{}: the unknown node type `{name}` is neither in the output nor warned about", row.path));
+                }
+            }
+            if resolved.warnings.is_empty() {
                 failures.push(format!(
-                    "{}: no warning about its unknown node types",
+                    "{}: no warning about its unknown content",
                     row.path
                 ));
             }

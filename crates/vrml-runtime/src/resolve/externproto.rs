@@ -195,10 +195,7 @@ impl<'a> Resolver<'a, '_> {
                 .load(&def.location, path)
                 .map_err(|e| e.to_string())?;
             let location = loaded.location.clone();
-            if !self.libraries.contains_key(&location) {
-                if self.reading.contains(&location) {
-                    return Err(format!("{location} is still being read{CYCLE}"));
-                }
+            if !self.libraries.contains_key(&location) && !self.reading.contains(&location) {
                 self.reading.push(location.clone());
                 let read = self.read_library(loaded, def.extern_depth + 1);
                 self.reading.pop();
@@ -206,16 +203,21 @@ impl<'a> Resolver<'a, '_> {
             }
             location
         };
+        // The PROTO: the one named by the fragment, else the first (4.9.2). A file still being
+        // read offers the PROTOs it has defined so far (a file may use its own PROTOs through
+        // EXTERNPROTO); one it has not reached yet means the files load each other: a cycle.
         let protos = self
             .libraries
             .get(&location)
-            .cloned()
-            .ok_or_else(|| format!("{location} is still being read{CYCLE}"))?;
-        // The PROTO: the one named by the fragment, else the first (4.9.2).
+            .map(Vec::as_slice)
+            .unwrap_or_default();
         let proto = match fragment {
             Some(f) => protos.iter().find(|p| p.name == f).cloned(),
             None => protos.first().cloned(),
         };
+        if proto.is_none() && self.reading.contains(&location) {
+            return Err(format!("{location} is still being read{CYCLE}"));
+        }
         let proto = proto.ok_or_else(|| match fragment {
             Some(f) => format!("{location} has no PROTO `{f}`"),
             None => format!("{location} has no PROTO"),
@@ -268,13 +270,18 @@ impl<'a> Resolver<'a, '_> {
             depth: 0,
             extern_depth,
         };
-        let mut protos = Vec::new();
+        // Filled as the file is read, so that its own later statements can use its PROTOs.
+        self.libraries.insert(loaded.location.clone(), Vec::new());
         for statement in &document.statements {
             match statement {
                 Statement::Proto(p) => {
                     self.define_proto(p, &mut scope);
                     if let Some(TypeDef::Proto(found)) = scope.types.find(p.name.text) {
-                        protos.push(found.clone());
+                        let found = found.clone();
+                        self.libraries
+                            .entry(loaded.location.clone())
+                            .or_default()
+                            .push(found);
                     }
                 }
                 Statement::ExternProto(e) => self.define_externproto(e, &mut scope),
@@ -286,7 +293,6 @@ impl<'a> Resolver<'a, '_> {
                 Statement::Route(_) | Statement::X3d(_) => {}
             }
         }
-        self.libraries.insert(loaded.location, Rc::new(protos));
         Ok(())
     }
 

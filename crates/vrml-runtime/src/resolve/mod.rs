@@ -173,7 +173,7 @@ pub(crate) struct Resolver<'a, 'o> {
     /// Loaded files, for diagnostics (SourceId n is entry n - 1).
     pub sources: Vec<Source>,
     /// Each loaded file once, by location: its top-level PROTOs, in order.
-    pub libraries: HashMap<String, Rc<Vec<Rc<proto::ProtoDef<'a>>>>>,
+    pub libraries: HashMap<String, Vec<Rc<proto::ProtoDef<'a>>>>,
     /// Files being read as libraries right now (a file met again while it is read is a cycle).
     pub reading: Vec<String>,
     /// The PROTOs whose instances are being expanded right now (by address), innermost last: a
