@@ -53,7 +53,6 @@ pub fn run(args: &Args) -> Outcome {
         &resolved.scene,
         &WriteOptions {
             keep_defaults: args.keep_defaults,
-            ..WriteOptions::default()
         },
     );
     match io::write(args.output.as_deref(), &text) {
