@@ -1,6 +1,55 @@
 //! Resolve VRML97 scenes: typing, validation, DEF/USE, PROTO and EXTERNPROTO expansion, ROUTE
 //! rewiring, and the native TriangleGrid and FractMountain nodes; write the flattened scene.
-//! (Work in progress: see the issue tracker.)
+//!
+//! ```
+//! let text = "#VRML V2.0 utf8
+//! PROTO Ball [ field SFFloat r 1 ] { Shape { geometry Sphere { radius IS r } } }
+//! DEF T TimeSensor {} Ball { r 2 }";
+//! let document = vrml_parser::parse(text).unwrap();
+//! let resolved = vrml_runtime::resolve(&document, &vrml_runtime::Options::default()).unwrap();
+//! let flat = vrml_runtime::write(&resolved.scene, &vrml_runtime::WriteOptions::default());
+//! assert!(flat.contains("geometry Sphere {\n    radius 2\n  }"), "{flat}");
+//! assert!(!flat.contains("PROTO"));
+//! ```
+//!
+//! # What a resolved [`Scene`] guarantees
+//! * No PROTO, IS or ROUTE-to-instance is left: every PROTO instance is expanded into a fresh
+//!   copy of its body (4.8.3); its first node stands in its place, the other body nodes (Scripts,
+//!   TimeSensors, interpolators) are in [`Scene::hidden`], alive but not rendered.
+//! * No EXTERNPROTO is left except those that could not be loaded: they are in
+//!   [`Scene::extern_protos`] and their instances are [`NodeKind::ExternProto`] nodes, each
+//!   with a warning naming the URLs tried.
+//! * Every field of a standard node is typed ([`FieldValue`], packed vectors for arrays) and has a
+//!   value: the file's or the spec's default ([`Field::given`] tells which).
+//! * USE is sharing: a node used twice is one [`NodeId`] under two parents. DEF names are
+//!   bound per scope, the closest preceding DEF winning (4.6.2).
+//! * Every route is bound to `(node, event)` with matching types and directions, rewired
+//!   through IS to the nodes inside instances, and given once (4.10.2).
+//! * TriangleGrid and FractMountain nodes are generated: they are IndexedFaceSet or ElevationGrid
+//!   nodes in the scene (their natives take over PROTO/EXTERNPROTO declarations of those names,
+//!   keeping the file's defaults, unless [`Options::natives`] is off).
+//! * Nothing the resolver does not understand is dropped silently: unknown node types are kept
+//!   verbatim ([`NodeKind::Unknown`]), browser-extension fields and routes among unknown nodes
+//!   verbatim ([`Scene::extension_fields`], [`Scene::verbatim_routes`]), each with a warning.
+//!
+//! # Diagnostics
+//! One pass reports every error, not just the first ([`ResolveError`]); warnings come back with
+//! the scene ([`Resolved::warnings`]). What is an error and what a warning follows the spec and
+//! OpenVRML's test suite, lenient where real files deviate harmlessly: wrong node contexts
+//! (Table 4.3), root nodes that are not children nodes, IS pairings Table 4.4 forbids (the value
+//! is taken, no events flow), redundant interface declarations, a field given twice, are
+//! warnings; [`Options::strict`] makes them errors. A PROTO's own errors are reported once, where
+//! it is defined, even when nothing instantiates it.
+//!
+//! # Limits
+//! Every limit is in [`Options`]: nodes in the scene, PROTO nesting, EXTERNPROTO chains, native
+//! points; the parser's own limits are in `vrml_parser::Options`. EXTERNPROTO files come through
+//! the [`Loader`]; [`FileLoader`] reads only below its root and never the network.
+//!
+//! # Limitations
+//! Inline nodes keep their URL and are not read. Script code is kept, not run. X3D features in
+//! VRML97 files (X3D field types, exposedField in a Script, IMPORT/EXPORT) are errors or dropped
+//! with a warning, as VRML97 says.
 
 #![forbid(unsafe_code)]
 

@@ -178,10 +178,10 @@ fn sf_bool(value: &Value<'_>) -> Result<bool, TypeError> {
 }
 
 /// Exactly `N` numbers in one run: SFVec3f, SFColor, SFRotation, SFFloat, SFTime, SFInt32.
-fn sf_numbers<T: Copy + Default, const N: usize>(
+fn sf_numbers<T: Copy + Default + Send, const N: usize>(
     ty: FieldType,
     value: &Value<'_>,
-    parse: impl Fn(&[u8]) -> Option<(T, usize)>,
+    parse: impl Fn(&[u8]) -> Option<(T, usize)> + Sync,
 ) -> Result<[T; N], TypeError> {
     let Value::Numbers(token) = value else {
         return Err(mismatch(ty, value));
@@ -304,10 +304,10 @@ fn sf_image(value: &Value<'_>) -> Result<Image, TypeError> {
 // MF values
 
 /// MFFloat, MFTime, MFInt32: one number per element.
-fn mf_scalars<T>(
+fn mf_scalars<T: Send>(
     ty: FieldType,
     value: &Value<'_>,
-    parse: impl Fn(&[u8]) -> Option<(T, usize)>,
+    parse: impl Fn(&[u8]) -> Option<(T, usize)> + Sync,
     warnings: &mut Vec<(String, Span)>,
 ) -> Result<Vec<T>, TypeError> {
     let mut out = Vec::with_capacity(estimate(value));
@@ -352,10 +352,10 @@ fn mf_tuples<const N: usize>(
 /// Feed every number of an MF value to `push`: a bare run (5.1: one element may omit the
 /// brackets) or the runs of a list. Returns the count and whether the value was bare.
 #[inline(always)]
-fn mf_numbers<T>(
+fn mf_numbers<T: Send>(
     ty: FieldType,
     value: &Value<'_>,
-    parse: &impl Fn(&[u8]) -> Option<(T, usize)>,
+    parse: &(impl Fn(&[u8]) -> Option<(T, usize)> + Sync),
     push: &mut impl FnMut(T),
 ) -> Result<(usize, bool), TypeError> {
     match value {
@@ -490,7 +490,7 @@ fn skip_trivia(bytes: &[u8], mut i: usize) -> usize {
 #[inline(always)]
 fn for_each_number<T>(
     bytes: &[u8],
-    parse: &impl Fn(&[u8]) -> Option<(T, usize)>,
+    parse: &(impl Fn(&[u8]) -> Option<(T, usize)> + Sync),
     push: &mut impl FnMut(T),
 ) -> Result<usize, usize> {
     let mut i = 0;
@@ -514,15 +514,61 @@ fn for_each_number<T>(
     }
 }
 
-/// [`for_each_number`] over a token, with the error described.
+/// [`for_each_number`] over a token, with the error described. A big run (a coordinate array)
+/// is converted in two halves on two threads when the machine has two cores: conversion is the
+/// cost of a big file, and it splits cleanly at a line break.
 #[inline(always)]
-fn run<T>(
+fn run<T: Send>(
     ty: FieldType,
     token: &Token<'_>,
-    parse: &impl Fn(&[u8]) -> Option<(T, usize)>,
+    parse: &(impl Fn(&[u8]) -> Option<(T, usize)> + Sync),
     push: &mut impl FnMut(T),
 ) -> Result<usize, TypeError> {
-    for_each_number(token.text.as_bytes(), parse, push).map_err(|at| bad_number(ty, token, at))
+    let bytes = token.text.as_bytes();
+    if let Some(mid) = split_point(bytes) {
+        let (first, second) = bytes.split_at(mid);
+        let collect = |part: &[u8]| {
+            let mut values = Vec::with_capacity(part.len() / 4);
+            for_each_number(part, parse, &mut |v| values.push(v)).map(|_| values)
+        };
+        let (a, b) = std::thread::scope(|s| {
+            let later = s.spawn(|| collect(second));
+            let a = collect(first);
+            // A conversion thread cannot panic; if it did, the exact sequential path decides.
+            (a, later.join().ok())
+        });
+        if let (Ok(a), Some(Ok(b))) = (a, b) {
+            let count = a.len() + b.len();
+            a.into_iter().chain(b).for_each(&mut *push);
+            return Ok(count);
+        }
+    }
+    for_each_number(bytes, parse, push).map_err(|at| bad_number(ty, token, at))
+}
+
+/// Below this many bytes a run is converted on one thread.
+const PARALLEL_MIN: usize = 1 << 20;
+
+/// Where to split a big run for two threads: just after a line break near the middle (a `#`
+/// comment ends at a line break, so no comment is cut), or, in a run without comments, after
+/// any whitespace near the middle. `None` for small runs, one core, or no good place.
+fn split_point(bytes: &[u8]) -> Option<usize> {
+    if bytes.len() < PARALLEL_MIN || std::thread::available_parallelism().map_or(1, |n| n.get()) < 2
+    {
+        return None;
+    }
+    let mid = bytes.len() / 2;
+    let window = &bytes[mid..(mid + (1 << 16)).min(bytes.len())];
+    if let Some(at) = window.iter().position(|&b| b == b'\n' || b == b'\r') {
+        return Some(mid + at + 1);
+    }
+    if bytes.contains(&b'#') {
+        return None;
+    }
+    window
+        .iter()
+        .position(|&b| is_space(b))
+        .map(|at| mid + at + 1)
 }
 
 /// An `f32` (A.4 `float`), correctly rounded; `None` when it is out of range. fast-float2 also
@@ -675,7 +721,7 @@ fn parse_pixel(s: &[u8]) -> Option<(u32, usize)> {
 }
 
 /// `text` read whole by `parse`.
-fn parse_whole<T>(text: &str, parse: impl Fn(&[u8]) -> Option<(T, usize)>) -> Option<T> {
+fn parse_whole<T>(text: &str, parse: impl Fn(&[u8]) -> Option<(T, usize)> + Sync) -> Option<T> {
     parse(text.as_bytes())
         .filter(|&(_, n)| n == text.len())
         .map(|(v, _)| v)
@@ -1578,5 +1624,41 @@ mod tests {
         assert_eq!(default_value(node("Transform"), "nope"), None);
         let member = node("Transform").member("addChildren").unwrap();
         assert_eq!(member.access, AccessKind::EventIn);
+    }
+}
+
+#[cfg(test)]
+mod parallel_tests {
+    use super::*;
+
+    /// A run big enough to be split converts to exactly what the sequential path gives, error
+    /// positions included.
+    #[test]
+    fn split_runs_convert_like_one_run() {
+        let line = "0.125 -1.5 3, 4 5e-1 6,\n";
+        let text = line.repeat(2 * PARALLEL_MIN / line.len());
+        let token = Token {
+            pre: "",
+            text: &text,
+            offset: 0,
+        };
+        let typed = type_value(FieldType::MFVec3f, &Value::Numbers(token)).unwrap();
+        let FieldValue::MFVec3f(v) = typed.value else {
+            panic!()
+        };
+        assert_eq!(v.len(), text.len() / line.len() * 2);
+        assert!(v.iter().step_by(2).all(|t| *t == [0.125, -1.5, 3.0]));
+        assert!(v.iter().skip(1).step_by(2).all(|t| *t == [4.0, 0.5, 6.0]));
+        // A bad number in the second half is reported at its place in the whole run.
+        let mut bad = text.clone();
+        let at = bad.len() - line.len() + 2;
+        bad.replace_range(at..at + 1, "x");
+        let token = Token {
+            pre: "",
+            text: &bad,
+            offset: 10,
+        };
+        let e = type_value(FieldType::MFVec3f, &Value::Numbers(token)).unwrap_err();
+        assert_eq!(e.span.start, 10 + bad.len() - line.len());
     }
 }

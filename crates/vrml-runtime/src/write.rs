@@ -1808,7 +1808,7 @@ ROUTE Top.translation_changed TO A.set_translation
         assert!(text.contains("DEF A Shape {"), "{text}");
         assert!(text.contains("DEF A_2 Transform {}"), "{text}");
         assert!(
-            text.contains("ROUTE Top.translation TO A_2.translation"),
+            text.contains("ROUTE Top.translation_changed TO A_2.set_translation"),
             "{text}"
         );
         assert!(

@@ -1,0 +1,64 @@
+//! Resolver and resolved-printer throughput, in MB/s of source text, and the cost of PROTO
+//! expansion by instance count (it must grow linearly).
+//!
+//! * `parse_resolve/mesh50mb`: parse + resolve of the ~50 MB benchmark mesh: the number arrays
+//!   are typed into packed vectors here. Compare with `floor/mesh50mb` of `benches/parse.rs`
+//!   (the bare number-conversion loop), measured in the same kind of run.
+//! * `parse_resolve/protos{N}`: N PROTO instances (the peers' `gen_protos.py` file), parsed and
+//!   resolved; throughput is in instances (elements) per second, so linear cost is flat.
+//! * `write/mesh50mb`: the resolved printer on the resolved mesh.
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{Criterion, SamplingMode, Throughput, criterion_group, criterion_main};
+use vrml_runtime::{Options, WriteOptions};
+use wrl_suite::generate;
+
+fn configure(group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>) {
+    group
+        .sample_size(10)
+        .sampling_mode(SamplingMode::Flat)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(3));
+}
+
+fn parse_resolve(text: &str) -> vrml_runtime::Resolved {
+    let document = vrml_parser::parse(text).expect("benchmark input parses");
+    vrml_runtime::resolve(&document, &Options::default()).expect("benchmark input resolves")
+}
+
+fn benches(c: &mut Criterion) {
+    let mesh = generate::mesh(664_000);
+    let mut group = c.benchmark_group("parse_resolve");
+    configure(&mut group);
+    group.throughput(Throughput::BytesDecimal(mesh.len() as u64));
+    group.bench_function("mesh50mb", |b| {
+        b.iter(|| black_box(parse_resolve(black_box(&mesh)).scene.nodes.len()))
+    });
+    for n in [500, 1000, 2000, 4000] {
+        let text = generate::protos(n);
+        group.throughput(Throughput::Elements(n as u64));
+        group.bench_function(format!("protos{n}"), |b| {
+            b.iter(|| black_box(parse_resolve(black_box(&text)).scene.nodes.len()))
+        });
+    }
+    group.finish();
+
+    let resolved = parse_resolve(&mesh);
+    let mut group = c.benchmark_group("write");
+    configure(&mut group);
+    let out_len = vrml_runtime::write(&resolved.scene, &WriteOptions::default()).len();
+    group.throughput(Throughput::BytesDecimal(out_len as u64));
+    group.bench_function("mesh50mb", |b| {
+        b.iter(|| {
+            black_box(
+                vrml_runtime::write(black_box(&resolved.scene), &WriteOptions::default()).len(),
+            )
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(resolve_benches, benches);
+criterion_main!(resolve_benches);
