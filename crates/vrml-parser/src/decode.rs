@@ -41,6 +41,24 @@ pub fn decode<'b>(bytes: &'b [u8], options: &Options) -> Result<Cow<'b, str>, Pa
     }
 }
 
+/// [`decode`] for bytes the caller owns: plain UTF-8 becomes the `String` without a copy (what
+/// a command reading a 50 MB file wants). On error the bytes come back, to show the error on.
+pub fn decode_owned(bytes: Vec<u8>, options: &Options) -> Result<String, (ParseError, Vec<u8>)> {
+    if is_gzip(&bytes) || bytes.len() as u64 > options.max_input_bytes {
+        return match decode(&bytes, options) {
+            Ok(text) => Ok(text.into_owned()),
+            Err(e) => Err((e, bytes)),
+        };
+    }
+    String::from_utf8(bytes).or_else(|e| {
+        let bytes = e.into_bytes();
+        match decode(&bytes, options) {
+            Ok(text) => Ok(text.into_owned()),
+            Err(e) => Err((e, bytes)),
+        }
+    })
+}
+
 /// Whether `bytes` start with the gzip magic number.
 pub fn is_gzip(bytes: &[u8]) -> bool {
     bytes.starts_with(&[0x1f, 0x8b])

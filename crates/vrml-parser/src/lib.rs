@@ -37,7 +37,7 @@ mod types;
 pub mod write;
 
 pub use canonical::canonical;
-pub use decode::{decode, is_gzip};
+pub use decode::{decode, decode_owned, is_gzip};
 pub use error::{ErrorKind, Label, ParseError, Severity, Warning, line_col, render};
 pub use tree::*;
 pub use types::{AccessKind, FieldType};

@@ -525,25 +525,27 @@ fn run<T: Send>(
     push: &mut impl FnMut(T),
 ) -> Result<usize, TypeError> {
     let bytes = token.text.as_bytes();
-    if let Some(mid) = split_point(bytes) {
-        let (first, second) = bytes.split_at(mid);
-        let collect = |part: &[u8]| {
-            let mut values = Vec::with_capacity(part.len() / 4);
-            for_each_number(part, parse, &mut |v| values.push(v)).map(|_| values)
-        };
-        let (a, b) = std::thread::scope(|s| {
-            let later = s.spawn(|| collect(second));
-            let a = collect(first);
-            // A conversion thread cannot panic; if it did, the exact sequential path decides.
-            (a, later.join().ok())
+    let error = |at| bad_number(ty, token, at);
+    let Some(mid) = split_point(bytes) else {
+        return for_each_number(bytes, parse, push).map_err(error);
+    };
+    // The second half is converted on another thread into a vector while this one converts
+    // the first half straight into the value; then the second half follows.
+    let (first, second) = bytes.split_at(mid);
+    let (a, b) = std::thread::scope(|s| {
+        let later = s.spawn(|| {
+            let mut values = Vec::with_capacity(second.len() / 4);
+            for_each_number(second, parse, &mut |v| values.push(v)).map(|_| values)
         });
-        if let (Ok(a), Some(Ok(b))) = (a, b) {
-            let count = a.len() + b.len();
-            a.into_iter().chain(b).for_each(&mut *push);
-            return Ok(count);
-        }
-    }
-    for_each_number(bytes, parse, push).map_err(|at| bad_number(ty, token, at))
+        let a = for_each_number(first, parse, push);
+        (a, later.join())
+    });
+    let count = a.map_err(error)?;
+    // A conversion thread does not panic; if one did, the value is refused, not guessed.
+    let b = b.map_err(|_| error(mid))?.map_err(|at| error(mid + at))?;
+    let total = count + b.len();
+    b.into_iter().for_each(push);
+    Ok(total)
 }
 
 /// Below this many bytes a run is converted on one thread.

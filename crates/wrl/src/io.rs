@@ -32,12 +32,10 @@ pub fn read(path: &str, options: &Options) -> Result<Input, Outcome> {
         eprintln!("wrl: cannot read {name}: {e}");
         return Err(Outcome::Failed);
     }
-    match vrml_parser::decode(&bytes, options) {
-        Ok(text) => Ok(Input {
-            name,
-            text: text.into_owned(),
-        }),
-        Err(e) => {
+    // The bytes become the text without a copy (a big file is read once, kept once).
+    match vrml_parser::decode_owned(bytes, options) {
+        Ok(text) => Ok(Input { name, text }),
+        Err((e, bytes)) => {
             report_decode_error(&name, &bytes, &e, options);
             Err(Outcome::Errors)
         }
