@@ -33,9 +33,14 @@ fn root() -> PathBuf {
 /// The peers' scripts, when Castle's tools are installed.
 fn peers() -> Option<PathBuf> {
     let peers = root().join("../shared/peers");
-    let castle = Command::new("tovrmlx3d").arg("--version").output().is_ok_and(|o| o.status.success());
+    let castle = Command::new("tovrmlx3d")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
     if !castle || !peers.join("parse.sh").is_file() {
-        common::report("SKIPPED: Castle's tovrmlx3d (Debian package view3dscene) or ../shared/peers is missing; the Castle interop tests did not run");
+        common::report(
+            "SKIPPED: Castle's tovrmlx3d (Debian package view3dscene) or ../shared/peers is missing; the Castle interop tests did not run",
+        );
         return None;
     }
     Some(peers)
@@ -47,13 +52,25 @@ fn expand(scene: &Path, out: &Path) {
     let document = vrml_parser::parse(&text).expect("scene parses");
     let loader = FileLoader::new(scene.parent().unwrap().to_path_buf());
     let location = scene.to_string_lossy().into_owned();
-    let options = Options { loader: Some(&loader), location: &location, ..Options::default() };
+    let options = Options {
+        loader: Some(&loader),
+        location: &location,
+        ..Options::default()
+    };
     let resolved = vrml_runtime::resolve(&document, &options).expect("scene resolves");
-    std::fs::write(out, vrml_runtime::write(&resolved.scene, &WriteOptions::default())).expect("temp file is writable");
+    std::fs::write(
+        out,
+        vrml_runtime::write(&resolved.scene, &WriteOptions::default()),
+    )
+    .expect("temp file is writable");
 }
 
 fn scenes() -> Vec<PathBuf> {
-    SCENES.iter().map(|s| root().join(s)).filter(|p| p.is_file()).collect()
+    SCENES
+        .iter()
+        .map(|s| root().join(s))
+        .filter(|p| p.is_file())
+        .collect()
 }
 
 fn temp(name: &str) -> PathBuf {
@@ -71,13 +88,25 @@ fn expanded_scenes_load_in_castle_without_warnings() {
         let name = scene.file_stem().unwrap().to_string_lossy().into_owned();
         let out = temp(&format!("{name}.expanded.wrl"));
         expand(scene, &out);
-        let run = Command::new(peers.join("parse.sh")).arg("castle").arg(&out).env("PEER_QUIET", "1").output().expect("parse.sh runs");
+        let run = Command::new(peers.join("parse.sh"))
+            .arg("castle")
+            .arg(&out)
+            .env("PEER_QUIET", "1")
+            .output()
+            .expect("parse.sh runs");
         // parse.sh: 0 clean, 2 loaded with warnings, anything else failed.
         if run.status.code() != Some(0) {
-            failures.push(format!("{name}: tovrmlx3d exit {:?}:\n{}", run.status.code(), String::from_utf8_lossy(&run.stderr)));
+            failures.push(format!(
+                "{name}: tovrmlx3d exit {:?}:\n{}",
+                run.status.code(),
+                String::from_utf8_lossy(&run.stderr)
+            ));
         }
     }
-    common::report(&format!("castle: {} expanded scenes loaded in tovrmlx3d", scenes.len()));
+    common::report(&format!(
+        "castle: {} expanded scenes loaded in tovrmlx3d",
+        scenes.len()
+    ));
     assert!(failures.is_empty(), "{}", failures.join("\n"));
     assert!(scenes.len() >= 5);
 }
@@ -85,8 +114,17 @@ fn expanded_scenes_load_in_castle_without_warnings() {
 #[test]
 fn proto_scenes_render_the_same_before_and_after_expansion() {
     let Some(peers) = peers() else { return };
-    let python_ok = Command::new("python3").args(["-c", "import numpy, PIL"]).output().is_ok_and(|o| o.status.success());
-    let venv = std::env::var("HOME").map(|h| Path::new(&h).join(".cache/wrl-peers/venv/bin/python").is_file()).unwrap_or(false);
+    let python_ok = Command::new("python3")
+        .args(["-c", "import numpy, PIL"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    let venv = std::env::var("HOME")
+        .map(|h| {
+            Path::new(&h)
+                .join(".cache/wrl-peers/venv/bin/python")
+                .is_file()
+        })
+        .unwrap_or(false);
     if !python_ok && !venv {
         common::report("SKIPPED: numpy and Pillow are missing; the render comparison did not run");
         return;
@@ -97,9 +135,17 @@ fn proto_scenes_render_the_same_before_and_after_expansion() {
         let name = scene.file_stem().unwrap().to_string_lossy().into_owned();
         let expanded = temp(&format!("{name}.expanded.wrl"));
         expand(&scene, &expanded);
-        let (a, b) = (temp(&format!("{name}.a.png")), temp(&format!("{name}.b.png")));
+        let (a, b) = (
+            temp(&format!("{name}.a.png")),
+            temp(&format!("{name}.b.png")),
+        );
         let render = |file: &Path, png: &Path| {
-            Command::new(peers.join("render.sh")).arg(file).arg(png).args(["320", "240"]).output().expect("render.sh runs")
+            Command::new(peers.join("render.sh"))
+                .arg(file)
+                .arg(png)
+                .args(["320", "240"])
+                .output()
+                .expect("render.sh runs")
         };
         let (ra, rb) = (render(&scene, &a), render(&expanded, &b));
         if ra.status.code() == Some(3) && rb.status.code() == Some(3) {
@@ -107,16 +153,31 @@ fn proto_scenes_render_the_same_before_and_after_expansion() {
             continue;
         }
         if !ra.status.success() || !rb.status.success() {
-            failures.push(format!("{name}: render exit {:?} / {:?}: {}", ra.status.code(), rb.status.code(), String::from_utf8_lossy(&rb.stderr)));
+            failures.push(format!(
+                "{name}: render exit {:?} / {:?}: {}",
+                ra.status.code(),
+                rb.status.code(),
+                String::from_utf8_lossy(&rb.stderr)
+            ));
             continue;
         }
-        let diff = Command::new("python3").arg(peers.join("lib/imgdiff.py")).arg(&a).arg(&b).output().expect("imgdiff runs");
+        let diff = Command::new("python3")
+            .arg(peers.join("lib/imgdiff.py"))
+            .arg(&a)
+            .arg(&b)
+            .output()
+            .expect("imgdiff runs");
         compared += 1;
         if !diff.status.success() {
-            failures.push(format!("{name}: the renders differ: {}", String::from_utf8_lossy(&diff.stdout)));
+            failures.push(format!(
+                "{name}: the renders differ: {}",
+                String::from_utf8_lossy(&diff.stdout)
+            ));
         }
     }
-    common::report(&format!("castle: {compared} scenes render the same before and after expansion"));
+    common::report(&format!(
+        "castle: {compared} scenes render the same before and after expansion"
+    ));
     assert!(failures.is_empty(), "{}", failures.join("\n"));
     assert!(compared >= 3, "too few scenes compared: {compared}");
 }

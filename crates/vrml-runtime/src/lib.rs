@@ -59,17 +59,20 @@ pub mod native;
 pub mod nodes;
 mod resolve;
 mod scene;
+mod splice;
 mod typing;
 mod value;
 mod write;
 
 pub use error::{Diagnostic, ResolveError, Source};
 pub use load::{FileLoader, LoadError, Loaded, Loader};
+pub use native::wiring::NativeKind;
 pub use resolve::resolve;
 pub use scene::{
     Declaration, ExternProtoDecl, Field, Location, Name, Node, NodeId, NodeKind, Route, Scene,
     SourceId,
 };
+pub use splice::{Spliced, splice};
 pub use value::{FieldValue, Image};
 pub use write::{WriteOptions, write};
 

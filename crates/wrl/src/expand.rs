@@ -16,6 +16,10 @@ pub struct Args {
     /// Write fields equal to their defaults too.
     #[arg(long)]
     keep_defaults: bool,
+    /// Expand only these native node types (`FractMountain`, `TriangleGrid`, comma-separated)
+    /// and leave every other byte of the file as it was.
+    #[arg(long, value_delimiter = ',', value_name = "TYPES")]
+    only: Vec<String>,
     /// Read a file whose text is not UTF-8 by replacing the bad bytes.
     #[arg(long)]
     lossy: bool,
@@ -40,6 +44,9 @@ pub fn run(args: &Args) -> Outcome {
             return Outcome::Errors;
         }
     };
+    if !args.only.is_empty() {
+        return splice(&input, &document, args);
+    }
     let resolved = match resolve(&input, &document, &args.resolve) {
         Ok(resolved) => resolved,
         Err(e) => {
@@ -58,5 +65,37 @@ pub fn run(args: &Args) -> Outcome {
     match io::write(args.output.as_deref(), &text) {
         Ok(()) => Outcome::Clean,
         Err(outcome) => outcome,
+    }
+}
+
+/// `--only`: the natives expanded in place, the rest of the file untouched.
+fn splice(input: &io::Input, document: &vrml_parser::Document, args: &Args) -> Outcome {
+    let mut kinds = Vec::new();
+    for name in &args.only {
+        match name.as_str() {
+            "FractMountain" => kinds.push(vrml_runtime::NativeKind::FractMountain),
+            "TriangleGrid" => kinds.push(vrml_runtime::NativeKind::TriangleGrid),
+            other => {
+                eprintln!("wrl: --only takes FractMountain and TriangleGrid, not `{other}`");
+                return Outcome::Failed;
+            }
+        }
+    }
+    let options = vrml_runtime::Options {
+        strict: args.resolve.strict,
+        ..vrml_runtime::Options::default()
+    };
+    match vrml_runtime::splice(document, &options, &kinds) {
+        Ok(spliced) => {
+            report(input, &spliced.warnings, &[]);
+            match io::write(args.output.as_deref(), &spliced.text) {
+                Ok(()) => Outcome::Clean,
+                Err(outcome) => outcome,
+            }
+        }
+        Err(e) => {
+            report(input, &e.errors, &e.sources);
+            Outcome::Errors
+        }
     }
 }

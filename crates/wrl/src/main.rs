@@ -9,6 +9,7 @@ mod check;
 mod expand;
 mod fmt;
 mod io;
+mod mountain;
 mod resolve;
 
 use clap::{Parser, Subcommand};
@@ -37,6 +38,11 @@ enum Command {
     /// EXTERNPROTO files are read only from the input's directory tree (or --root), never from
     /// the network; one that cannot be loaded is kept, with a warning.
     Expand(expand::Args),
+    /// Write a complete scene with a fractal mountain: viewpoint, navigation, lights, sky and the
+    /// generated geometry (or, with --keep, the tiny scene with its FractMountain node).
+    ///
+    /// The defaults make a handsome mountain; the same seed gives the same bytes on every machine.
+    Mountain(mountain::Args),
     /// Print a file in the canonical form: one field per line, two-space indentation, numbers
     /// as written and wrapped to 80 columns, comments kept.
     ///
@@ -62,6 +68,7 @@ fn main() -> ExitCode {
         Command::Check(args) => check::run(&args),
         Command::Fmt(args) => fmt::run(&args),
         Command::Expand(args) => expand::run(&args),
+        Command::Mountain(args) => mountain::run(&args),
     };
     ExitCode::from(outcome as u8)
 }
