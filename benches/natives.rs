@@ -65,5 +65,35 @@ fn natives(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, natives);
+/// A scene with one FractMountain of each size resolved (generated and expanded into an
+/// IndexedFaceSet) and written by the resolved printer: the whole `wrl mountain` job but the
+/// file system.
+fn expand_and_write(c: &mut Criterion) {
+    let mut group = c.benchmark_group("mountain_expand_write");
+    group
+        .sample_size(10)
+        .sampling_mode(SamplingMode::Flat)
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(3));
+    for n in [257u64, 1025] {
+        let text = format!(
+            "#VRML V2.0 utf8\nShape {{ geometry FractMountain {{ n {n} roughness 1.2 seed 1 }} }}\n"
+        );
+        group.throughput(Throughput::Elements(n * (n + 1) / 2));
+        group.bench_with_input(BenchmarkId::from_parameter(n), &text, |b, text| {
+            b.iter(|| {
+                let document = vrml_parser::parse(text).expect("parses");
+                let resolved = vrml_runtime::resolve(&document, &vrml_runtime::Options::default())
+                    .expect("resolves");
+                black_box(
+                    vrml_runtime::write(&resolved.scene, &vrml_runtime::WriteOptions::default())
+                        .len(),
+                )
+            })
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, natives, expand_and_write);
 criterion_main!(benches);

@@ -660,6 +660,9 @@ fn push_value(out: &mut String, name: &str, value: &FieldValue, col: usize, leve
         FieldValue::MFFloat(v) => mf(out, v, col, level, false, |o, x| push_f32(o, *x), |_| false),
         FieldValue::MFInt32(v) => {
             let faces = name.ends_with("Index");
+            if faces && v.len() > WIDTH / 2 {
+                return mf_faces(out, v, level);
+            }
             mf(
                 out,
                 v,
@@ -796,6 +799,40 @@ fn mf<T>(
         }
     }
     wrap.item(out, |o| write(o, last));
+    out.push('\n');
+    indent(out, level);
+    out.push(']');
+}
+
+/// A long `*Index` list, one face per line: the common case of big meshes, written without the
+/// general wrapping machinery (a face too long for a line is wrapped like any list).
+fn mf_faces(out: &mut String, items: &[i32], level: Level) {
+    let mut indent_text = String::new();
+    indent(&mut indent_text, level.next());
+    out.reserve(items.len() * 8);
+    out.push('[');
+    let mut faces = items.split_inclusive(|&x| x == -1).peekable();
+    let mut buffer = itoa::Buffer::new();
+    while let Some(face) = faces.next() {
+        out.push('\n');
+        let start = out.len();
+        out.push_str(&indent_text);
+        for (i, x) in face.iter().enumerate() {
+            if i > 0 {
+                out.push(' ');
+            }
+            out.push_str(buffer.format(*x));
+        }
+        if out.len() - start > WIDTH {
+            // Rare: a face longer than a line.
+            out.truncate(start - 1);
+            let mut wrap = Wrap::new(level.next(), 0, true);
+            wrap.break_line(out);
+            for x in face {
+                wrap.item(out, |o| push_i32(o, *x));
+            }
+        }
+    }
     out.push('\n');
     indent(out, level);
     out.push(']');
