@@ -67,6 +67,15 @@ impl Default for Options {
     }
 }
 
+/// Whether `s` is a name VRML97 accepts for a node, field or type: an Id of A.3 that is not one
+/// of the reserved words of 4.3.1. Printers use it to tell which names they can write.
+pub fn is_name(s: &str) -> bool {
+    let bytes = s.as_bytes();
+    bytes.first().is_some_and(|&b| lexer::is_id_first(b))
+        && bytes.iter().all(|&b| lexer::is_id_rest(b))
+        && !parser::is_keyword(s)
+}
+
 /// Parse VRML97 text with the default [`Options`].
 pub fn parse(source: &str) -> Result<Document<'_>, ParseError> {
     parse_with(source, &Options::default())

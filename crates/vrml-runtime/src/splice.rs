@@ -99,7 +99,8 @@ impl<'d, 's> Splicer<'d, 's, '_> {
                 Statement::ExternProto(e) => (e.name.text, Some(&e.urls)),
                 _ => continue,
             };
-            let by_urn = urls.and_then(|u| urls_of(u).iter().find_map(|u| native_urn(u)));
+            let by_urn =
+                urls.and_then(|u| crate::resolve::urls(u).iter().find_map(|u| native_urn(u)));
             if let Some(kind) = by_urn.or_else(|| native_kind(name)) {
                 self.names.push((name, kind, Some(statement)));
             }
@@ -242,22 +243,6 @@ impl<'d, 's> Splicer<'d, 's, '_> {
                 self.edits.push((span, String::new()));
             }
         }
-    }
-}
-
-/// The URLs of an EXTERNPROTO.
-fn urls_of(value: &Value<'_>) -> Vec<String> {
-    match value {
-        Value::String(t) => vec![vrml_parser::write::unquote(t.text)],
-        Value::List(list) => list
-            .items
-            .iter()
-            .filter_map(|v| match v {
-                Value::String(t) => Some(vrml_parser::write::unquote(t.text)),
-                _ => None,
-            })
-            .collect(),
-        _ => Vec::new(),
     }
 }
 

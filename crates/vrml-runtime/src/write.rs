@@ -926,28 +926,7 @@ fn is_id_char(c: char) -> bool {
 
 /// Whether `s` can be written as a DEF name: an Id (A.3) that is not a keyword (4.3.1).
 fn is_id(s: &str) -> bool {
-    const KEYWORDS: [&str; 14] = [
-        "DEF",
-        "EXTERNPROTO",
-        "FALSE",
-        "IS",
-        "NULL",
-        "PROTO",
-        "ROUTE",
-        "TO",
-        "TRUE",
-        "USE",
-        "eventIn",
-        "eventOut",
-        "exposedField",
-        "field",
-    ];
-    let mut chars = s.chars();
-    chars
-        .next()
-        .is_some_and(|c| is_id_char(c) && !matches!(c, '0'..='9' | '+' | '-'))
-        && chars.all(is_id_char)
-        && !KEYWORDS.contains(&s)
+    vrml_parser::is_name(s)
 }
 
 #[cfg(test)]

@@ -12,9 +12,7 @@ use std::borrow::Cow;
 use std::cell::RefCell;
 use std::collections::{HashMap, HashSet};
 use std::rc::Rc;
-use vrml_parser::{
-    self as syntax, AccessKind, BodyElement, FieldType, Span, Statement, Token, Value,
-};
+use vrml_parser::{self as syntax, AccessKind, FieldType, Span, Statement, Token, Value};
 
 /// The end of the reason given for a URL whose file is being read already.
 const CYCLE: &str = ": EXTERNPROTO files that load each other (a cycle)";
@@ -58,18 +56,7 @@ impl<'a> Resolver<'a, '_> {
                 ),
             }
         }
-        let urls: Vec<String> = match &e.urls {
-            Value::String(t) => vec![vrml_parser::write::unquote(t.text)],
-            Value::List(list) => list
-                .items
-                .iter()
-                .filter_map(|v| match v {
-                    Value::String(t) => Some(vrml_parser::write::unquote(t.text)),
-                    _ => None,
-                })
-                .collect(),
-            _ => Vec::new(),
-        };
+        let urls = urls(&e.urls);
         if urls.is_empty() {
             self.warn(
                 scope.at(e.name.span()),
@@ -317,22 +304,26 @@ impl<'a> Resolver<'a, '_> {
             },
             at,
         )?;
-        for element in &node.body {
-            match element {
-                BodyElement::Field { name, value } => self.set_field(id, name, value, scope),
-                BodyElement::Is { name, is, target } => self.connect_is(id, name, is, target, scope),
-                BodyElement::Declaration(d) => self.error(
-                    scope.at(d.access_token.span()),
-                    format!("interface declarations are allowed only in Script nodes, not in an instance of `{}`", def.name),
-                ),
-                BodyElement::Route(r) => self.route(r, scope),
-                BodyElement::Proto(p) => self.define_proto(p, scope),
-                BodyElement::ExternProto(e) => self.define_externproto(e, scope),
-            }
-        }
+        self.body(id, node, false, scope);
         Some(Binding {
             node: id,
             instance: None,
         })
+    }
+}
+
+/// The URLs of an EXTERNPROTO (an MFString value: one string or a list of them).
+pub(crate) fn urls(value: &Value<'_>) -> Vec<String> {
+    match value {
+        Value::String(t) => vec![vrml_parser::write::unquote(t.text)],
+        Value::List(list) => list
+            .items
+            .iter()
+            .filter_map(|v| match v {
+                Value::String(t) => Some(vrml_parser::write::unquote(t.text)),
+                _ => None,
+            })
+            .collect(),
+        _ => Vec::new(),
     }
 }

@@ -21,6 +21,7 @@ mod route;
 use crate::error::{Diagnostic, ResolveError, Source};
 use crate::scene::{Location, Node, NodeId, NodeKind, Scene, SourceId};
 use crate::{Options, Resolved};
+pub(crate) use externproto::urls;
 use proto::{InstanceInfo, IsEnv, TypeDef};
 use std::collections::{HashMap, HashSet};
 use std::rc::Rc;

@@ -13,7 +13,7 @@ use crate::scene::{Field, Node, NodeId, NodeKind};
 use crate::value::FieldValue;
 use std::borrow::Cow;
 use std::rc::Rc;
-use vrml_parser::{self as syntax, BodyElement, Token};
+use vrml_parser::{self as syntax, Token};
 
 impl<'a> Resolver<'a, '_> {
     /// Resolve and expand a native node. `proto`: the PROTO that declared it, whose defaults
@@ -51,24 +51,7 @@ impl<'a> Resolver<'a, '_> {
             },
             at,
         )?;
-        for element in &node.body {
-            match element {
-                BodyElement::Field { name, value } => self.set_field(id, name, value, scope),
-                BodyElement::Is { name, is, target } => {
-                    self.connect_is(id, name, is, target, scope)
-                }
-                BodyElement::Declaration(d) => self.error(
-                    scope.at(d.access_token.span()),
-                    format!(
-                        "interface declarations are allowed only in Script nodes, not in {}",
-                        iface.name
-                    ),
-                ),
-                BodyElement::Route(r) => self.route(r, scope),
-                BodyElement::Proto(p) => self.define_proto(p, scope),
-                BodyElement::ExternProto(e) => self.define_externproto(e, scope),
-            }
-        }
+        self.body(id, node, false, scope);
         if self.checking > 0 {
             // A PROTO body checked at its definition: its nodes are thrown away.
             return Some(Binding {

@@ -80,29 +80,44 @@ impl<'a> Resolver<'a, '_> {
                 },
             );
         }
+        self.body(id, node, is_script, scope);
+        Some(Binding {
+            node: id,
+            instance: None,
+        })
+    }
+
+    /// The body of node `id` (already in the arena): field values, IS connections, Script
+    /// declarations (where `declarations` allows them), and the ROUTEs and PROTOs a node body
+    /// may hold (A.3 `nodeBodyElement`).
+    pub fn body(
+        &mut self,
+        id: crate::NodeId,
+        node: &'a syntax::Node<'a>,
+        declarations: bool,
+        scope: &mut Scope<'a, '_>,
+    ) {
         for element in &node.body {
             match element {
                 BodyElement::Field { name, value } => self.set_field(id, name, value, scope),
                 BodyElement::Is { name, is, target } => {
                     self.connect_is(id, name, is, target, scope)
                 }
-                BodyElement::Declaration(d) if is_script => self.script_declaration(id, d, scope),
-                BodyElement::Declaration(d) => self.error(
-                    scope.at(d.access_token.span()),
-                    format!(
-                        "interface declarations are allowed only in Script nodes (6.40), not in {}",
-                        iface.name
-                    ),
-                ),
+                BodyElement::Declaration(d) if declarations => {
+                    self.script_declaration(id, d, scope)
+                }
+                BodyElement::Declaration(d) => {
+                    let type_name = self.scene.nodes[id.index()].type_name.clone();
+                    self.error(
+                        scope.at(d.access_token.span()),
+                        format!("interface declarations are allowed only in Script nodes (6.40), not in {type_name}"),
+                    );
+                }
                 BodyElement::Route(r) => self.route(r, scope),
                 BodyElement::Proto(p) => self.define_proto(p, scope),
                 BodyElement::ExternProto(e) => self.define_externproto(e, scope),
             }
         }
-        Some(Binding {
-            node: id,
-            instance: None,
-        })
     }
 
     /// `eventIn T name`, `field T name value`, `eventOut T name IS x` in a Script body.
