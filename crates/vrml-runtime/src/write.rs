@@ -811,9 +811,9 @@ fn mf_faces(out: &mut String, items: &[i32], level: Level) {
     indent(&mut indent_text, level.next());
     out.reserve(items.len() * 8);
     out.push('[');
-    let mut faces = items.split_inclusive(|&x| x == -1).peekable();
+    let faces = items.split_inclusive(|&x| x == -1);
     let mut buffer = itoa::Buffer::new();
-    while let Some(face) = faces.next() {
+    for face in faces {
         out.push('\n');
         let start = out.len();
         out.push_str(&indent_text);
