@@ -65,9 +65,8 @@ pub struct WriteOptions {
 /// unique among the names written; a node that needs a name but has none, or whose name another
 /// node took first in print order, gets a generated one (`Name_2`, `Name_3`... or `_1`, `_2`...)
 /// that equals no node's own name and no word of an unknown node's text. A node that is neither
-/// shared nor routed keeps its name as well, because users like their names; it goes without
-/// when the name is taken, since it needs none. Names that are not valid Ids (A.3) or are
-/// keywords are replaced like missing ones.
+/// shared nor routed is written without a name: the flat scene has no use for it. Names that are
+/// not valid Ids (A.3) or are keywords are replaced like missing ones.
 ///
 /// # Hidden nodes
 /// [`Scene::hidden`] nodes exist and run but are not rendered (4.8.3), so they are written as
@@ -338,15 +337,6 @@ impl<'a> Plan<'a> {
             };
             emitted.insert(name.clone());
             self.names[id.index()] = Some(name);
-        }
-        for &id in order.iter().filter(|&&id| !needs(id)) {
-            if let Some(name) = own_name(id)
-                && !emitted.contains(name)
-                && !taken.contains(name)
-            {
-                emitted.insert(name.to_string());
-                self.names[id.index()] = Some(name.to_string());
-            }
         }
     }
 
@@ -1117,8 +1107,9 @@ Group {
                 "DEF A_3 Sphere {}",
                 "USE A",
                 "USE A_3",
-                "DEF A_2 Cone {}",
-                "DEF Solo Cylinder {}",
+                // Neither shared nor routed: no name, whatever it had.
+                "Cone {}",
+                "Cylinder {}",
             ]
         );
     }
@@ -1700,7 +1691,7 @@ USE _1
 WorldInfo {}
 DEF _2 WorldInfo {}
 USE _2
-DEF ok-2+ WorldInfo {}
+WorldInfo {}
 "
         );
     }
