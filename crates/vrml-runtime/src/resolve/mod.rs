@@ -51,6 +51,7 @@ pub fn resolve(document: &Document<'_>, options: &Options<'_>) -> Result<Resolve
     let mut scope = Scope::file(SourceId(0), Rc::from(options.location));
     let roots = r.statements(&document.statements, &mut scope, true);
     r.scene.roots = roots;
+    r.check_cycles();
     let Resolver {
         scene,
         diagnostics,
@@ -332,6 +333,77 @@ impl<'a> Resolver<'a, '_> {
             location: Some(at),
         };
         self.add(node, at)
+    }
+
+    /// The transformation hierarchy must be acyclic (4.4.2): a node may not be its own
+    /// ancestor through node fields. A Script's fields are not part of the hierarchy, so a Script
+    /// holding itself (`DEF S Script { field SFNode me USE S }`) is fine. Iterative, so deep
+    /// scenes cost heap, not stack.
+    fn check_cycles(&mut self) {
+        #[derive(Clone, Copy, PartialEq)]
+        enum Mark {
+            New,
+            Open,
+            Done,
+        }
+        let nodes = &self.scene.nodes;
+        let children = |id: NodeId| -> Vec<NodeId> {
+            let node = &nodes[id.index()];
+            if matches!(node.kind, NodeKind::Script(_)) {
+                return Vec::new();
+            }
+            node.fields
+                .iter()
+                .flat_map(|f| f.value.nodes().iter().copied())
+                .filter(|c| c.index() < nodes.len())
+                .collect()
+        };
+        let mut mark = vec![Mark::New; nodes.len()];
+        let mut cycles = Vec::new();
+        let starts: Vec<NodeId> = self
+            .scene
+            .roots
+            .iter()
+            .chain(&self.scene.hidden)
+            .copied()
+            .collect();
+        for start in starts {
+            if mark[start.index()] != Mark::New {
+                continue;
+            }
+            let mut stack = vec![(start, children(start), 0usize)];
+            mark[start.index()] = Mark::Open;
+            while let Some((id, kids, next)) = stack.last_mut() {
+                let Some(&child) = kids.get(*next) else {
+                    mark[id.index()] = Mark::Done;
+                    stack.pop();
+                    continue;
+                };
+                *next += 1;
+                match mark[child.index()] {
+                    Mark::Open => cycles.push(child),
+                    Mark::Done => {}
+                    Mark::New => {
+                        mark[child.index()] = Mark::Open;
+                        let grandchildren = children(child);
+                        stack.push((child, grandchildren, 0));
+                    }
+                }
+            }
+        }
+        for id in cycles {
+            let node = &self.scene.nodes[id.index()];
+            let name = node
+                .name
+                .as_deref()
+                .map_or(String::new(), |n| format!(" `{n}`"));
+            let message = format!(
+                "the {}{name} contains itself: a cycle in the transformation hierarchy (4.4.2)",
+                node.type_name
+            );
+            let location = node.location.unwrap_or_default();
+            self.error(location, message);
+        }
     }
 
     /// Root nodes shall be children nodes (4.4.1).
