@@ -30,11 +30,14 @@ pub struct WriteOptions {
 /// writing it again after reading it back gives the same text.
 ///
 /// ```
-/// let source = "#VRML V2.0 utf8\nShape { geometry DEF B Box { size 1 1 1 } }\n";
+/// let source = "#VRML V2.0 utf8\nShape { geometry DEF B Box { size 1 1 1 } }\nShape { geometry USE B }\n";
 /// let document = vrml_parser::parse(source).unwrap();
 /// let scene = vrml_runtime::resolve(&document, &Default::default()).unwrap().scene;
 /// let text = vrml_runtime::write(&scene, &Default::default());
-/// assert_eq!(text, "#VRML V2.0 utf8\nShape {\n  geometry DEF B Box {\n    size 1 1 1\n  }\n}\n");
+/// assert_eq!(
+///     text,
+///     "#VRML V2.0 utf8\nShape {\n  geometry DEF B Box {\n    size 1 1 1\n  }\n}\nShape {\n  geometry USE B\n}\n"
+/// );
 /// ```
 ///
 /// # Layout
