@@ -74,7 +74,7 @@ pub use scene::{
 };
 pub use splice::{Spliced, splice};
 pub use value::{FieldValue, Image};
-pub use write::{WriteOptions, write};
+pub use write::{WriteOptions, write, write_to};
 
 /// Switches and limits of [`resolve`]. Every limit has a default that real files never reach.
 #[derive(Clone, Copy)]

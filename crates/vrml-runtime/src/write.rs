@@ -84,8 +84,21 @@ pub struct WriteOptions {
 /// had to be renamed no longer finds it. Infinities and NaN, which VRML cannot spell, are written
 /// as the largest finite value and `0`.
 pub fn write(scene: &Scene, options: &WriteOptions) -> String {
+    let mut bytes = Vec::new();
+    // Writing into a Vec cannot fail, and the printer writes only str pieces.
+    let _ = write_to(scene, options, &mut bytes);
+    String::from_utf8(bytes).unwrap_or_default()
+}
+
+/// [`write`] into an `io::Write`, a megabyte at a time: a scene with millions of points (an
+/// expanded mountain) is never held twice, as a scene and as one big string.
+pub fn write_to(
+    scene: &Scene,
+    options: &WriteOptions,
+    sink: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
     let plan = Plan::new(scene, options);
-    let mut out = String::with_capacity(plan.size);
+    let mut out = String::with_capacity(plan.size.min(FLUSH_AT * 2));
     out.push_str("#VRML V2.0 utf8\n");
     // Only the unloaded EXTERNPROTOs that have instances: one met only in a PROTO nobody
     // instantiated has no place in a flat scene.
@@ -124,6 +137,8 @@ pub fn write(scene: &Scene, options: &WriteOptions) -> String {
         written: vec![false; scene.nodes.len() + 1],
         out,
         tasks: Vec::new(),
+        sink,
+        failed: None,
     };
     for &root in &scene.roots {
         if printer.plan.node(root).is_some() {
@@ -133,7 +148,15 @@ pub fn write(scene: &Scene, options: &WriteOptions) -> String {
     if printer.plan.switch.is_some() {
         printer.run(Task::Node(printer.plan.switch_id(), Level(0)));
     }
-    let mut out = printer.out;
+    let Printer {
+        mut out,
+        sink,
+        failed,
+        ..
+    } = printer;
+    if let Some(e) = failed {
+        return Err(e);
+    }
     for route in &scene.routes {
         let (Some(from), Some(to)) = (plan.name(route.from), plan.name(route.to)) else {
             // An end outside the arena: there is no node to name.
@@ -153,8 +176,14 @@ pub fn write(scene: &Scene, options: &WriteOptions) -> String {
         out.push_str(route);
         out.push('\n');
     }
-    out
+    sink.write_all(out.as_bytes())
 }
+
+/// The printer hands its text to the sink when it holds this many bytes.
+const FLUSH_AT: usize = 1 << 20;
+
+/// MF values with more items than this are written in chunks, formatted on both cores.
+const BIG: usize = 1 << 16;
 
 /// What a node body writes, in order.
 enum Entry<'a> {
@@ -472,8 +501,12 @@ struct Printer<'p, 'a> {
     plan: &'p Plan<'a>,
     /// Whether each node has been written (its DEF is behind, so the next one is a USE).
     written: Vec<bool>,
+    /// Text not yet handed to the sink.
     out: String,
     tasks: Vec<Task<'p>>,
+    sink: &'p mut dyn std::io::Write,
+    /// The first error of the sink; writing stops sending once there is one.
+    failed: Option<std::io::Error>,
 }
 
 impl<'p> Printer<'p, '_> {
@@ -494,9 +527,74 @@ impl<'p> Printer<'p, '_> {
                     self.out.push_str("]\n");
                 }
                 Task::Indent(level) => indent(&mut self.out, level),
-                Task::Newline => self.out.push('\n'),
+                Task::Newline => {
+                    self.out.push('\n');
+                    // At a line's end, so that column counts never span a flush.
+                    if self.out.len() >= FLUSH_AT {
+                        self.flush();
+                    }
+                }
             }
         }
+    }
+
+    /// Hand the text so far to the sink.
+    fn flush(&mut self) {
+        if self.failed.is_none()
+            && let Err(e) = self.sink.write_all(self.out.as_bytes())
+        {
+            self.failed = Some(e);
+        }
+        self.out.clear();
+    }
+
+    /// A big MF value (more than [`BIG`] items): `[`, then chunks of items, each starting on a
+    /// line of its own, formatted two at a time on two threads and handed to the sink as they
+    /// come, then `]`. Inside a chunk the layout is the one of small lists.
+    fn big_array(&mut self, name: &str, value: &FieldValue, level: Level) -> bool {
+        let inner = level.next();
+        let faces = name.ends_with("Index");
+        let chunks: Vec<Box<dyn Fn() -> String + Sync + '_>> = match value {
+            FieldValue::MFVec3f(v) | FieldValue::MFColor(v) if v.len() > BIG => {
+                chunked(v, |c| chunk_text(c, inner, true, |o, t| push_floats(o, t)))
+            }
+            FieldValue::MFVec2f(v) if v.len() > BIG => {
+                chunked(v, |c| chunk_text(c, inner, true, |o, t| push_floats(o, t)))
+            }
+            FieldValue::MFRotation(v) if v.len() > BIG => {
+                chunked(v, |c| chunk_text(c, inner, true, |o, t| push_floats(o, t)))
+            }
+            FieldValue::MFFloat(v) if v.len() > BIG => {
+                chunked(v, |c| chunk_text(c, inner, false, |o, x| push_f32(o, *x)))
+            }
+            FieldValue::MFInt32(v) if v.len() > BIG && faces => face_chunks(v, inner),
+            FieldValue::MFInt32(v) if v.len() > BIG => {
+                chunked(v, |c| chunk_text(c, inner, false, |o, x| push_i32(o, *x)))
+            }
+            _ => return false,
+        };
+        self.out.push('[');
+        for pair in chunks.chunks(2) {
+            let texts: Vec<String> = std::thread::scope(|s| {
+                let later = pair.get(1).map(|f| s.spawn(f));
+                let first = pair[0]();
+                let mut texts = vec![first];
+                if let Some(later) = later {
+                    texts.push(later.join().unwrap_or_default());
+                }
+                texts
+            });
+            for text in texts {
+                self.out.push_str(&text);
+                if self.out.len() >= FLUSH_AT {
+                    self.flush();
+                }
+            }
+        }
+        self.out.push('\n');
+        indent(&mut self.out, level);
+        self.out.push(']');
+        true
     }
 
     fn node(&mut self, id: NodeId, level: Level) {
@@ -600,9 +698,12 @@ impl<'p> Printer<'p, '_> {
                 }
             }
             _ => {
-                let col = line_width(out);
-                push_value(out, name, value, col, level);
-                out.push('\n');
+                if !self.big_array(name, value, level) {
+                    let out = &mut self.out;
+                    let col = line_width(out);
+                    push_value(out, name, value, col, level);
+                }
+                self.out.push('\n');
             }
         }
     }
@@ -800,10 +901,18 @@ fn mf<T>(
 /// A long `*Index` list, one face per line: the common case of big meshes, written without the
 /// general wrapping machinery (a face too long for a line is wrapped like any list).
 fn mf_faces(out: &mut String, items: &[i32], level: Level) {
-    let mut indent_text = String::new();
-    indent(&mut indent_text, level.next());
     out.reserve(items.len() * 8);
     out.push('[');
+    faces_into(out, items, level.next());
+    out.push('\n');
+    indent(out, level);
+    out.push(']');
+}
+
+/// The faces of an `*Index` list, each on a new line at `level`.
+fn faces_into(out: &mut String, items: &[i32], level: Level) {
+    let mut indent_text = String::new();
+    indent(&mut indent_text, level);
     let faces = items.split_inclusive(|&x| x == -1);
     let mut buffer = itoa::Buffer::new();
     for face in faces {
@@ -819,16 +928,68 @@ fn mf_faces(out: &mut String, items: &[i32], level: Level) {
         if out.len() - start > WIDTH {
             // Rare: a face longer than a line.
             out.truncate(start - 1);
-            let mut wrap = Wrap::new(level.next(), 0, true);
+            let mut wrap = Wrap::new(level, 0, true);
             wrap.break_line(out);
             for x in face {
                 wrap.item(out, |o| push_i32(o, *x));
             }
         }
     }
-    out.push('\n');
-    indent(out, level);
-    out.push(']');
+}
+
+/// Items per chunk of a big array.
+const CHUNK: usize = 1 << 17;
+
+/// Formatters of the chunks of `items`, in order.
+fn chunked<'v, T: Sync>(
+    items: &'v [T],
+    format: impl Fn(&[T]) -> String + Sync + Copy + 'v,
+) -> Vec<Box<dyn Fn() -> String + Sync + 'v>> {
+    items
+        .chunks(CHUNK)
+        .map(|c| Box::new(move || format(c)) as Box<dyn Fn() -> String + Sync + 'v>)
+        .collect()
+}
+
+/// Formatters of the chunks of a big `*Index` list, cut after a `-1` so no face is split.
+fn face_chunks<'v>(items: &'v [i32], level: Level) -> Vec<Box<dyn Fn() -> String + Sync + 'v>> {
+    let mut chunks: Vec<Box<dyn Fn() -> String + Sync + 'v>> = Vec::new();
+    let mut rest = items;
+    while !rest.is_empty() {
+        let end = rest[CHUNK.min(rest.len()) - 1..]
+            .iter()
+            .position(|&x| x == -1)
+            .map_or(rest.len(), |p| CHUNK.min(rest.len()) + p);
+        let (chunk, tail) = rest.split_at(end);
+        chunks.push(Box::new(move || {
+            let mut out = String::with_capacity(chunk.len() * 9);
+            faces_into(&mut out, chunk, level);
+            out
+        }));
+        rest = tail;
+    }
+    chunks
+}
+
+/// One chunk of a big list: a new line, then the items packed into lines of 80 columns.
+fn chunk_text<T>(
+    items: &[T],
+    level: Level,
+    tuples: bool,
+    write: impl Fn(&mut String, &T),
+) -> String {
+    let mut out = String::with_capacity(items.len() * 12);
+    let mut wrap = Wrap::new(level, 0, true);
+    wrap.break_line(&mut out);
+    for item in items {
+        wrap.item(&mut out, |o| {
+            write(o, item);
+            if tuples {
+                o.push(',');
+            }
+        });
+    }
+    out
 }
 
 /// An MFString: on one line when short and without line breaks, else one string per line.

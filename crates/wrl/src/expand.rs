@@ -56,13 +56,12 @@ pub fn run(args: &Args) -> Outcome {
         }
     };
     report(&input, &resolved.warnings, &resolved.sources);
-    let text = vrml_runtime::write(
-        &resolved.scene,
-        &WriteOptions {
-            keep_defaults: args.keep_defaults,
-        },
-    );
-    match io::write(args.output.as_deref(), &text) {
+    let options = WriteOptions {
+        keep_defaults: args.keep_defaults,
+    };
+    match io::stream(args.output.as_deref(), |w| {
+        vrml_runtime::write_to(&resolved.scene, &options, w)
+    }) {
         Ok(()) => Outcome::Clean,
         Err(outcome) => outcome,
     }

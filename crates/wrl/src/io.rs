@@ -58,6 +58,37 @@ fn report_decode_error(name: &str, bytes: &[u8], e: &ParseError, options: &Optio
     eprintln!("{name}: error: {e}");
 }
 
+/// Write to `path` (`-` or `None` for standard output) what `produce` writes, gzip-compressed
+/// when the name ends in `.gz` or `.wrz`: for output too big to hold twice.
+pub fn stream(
+    path: Option<&str>,
+    produce: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), Outcome> {
+    let result = match path {
+        None | Some("-") => {
+            let mut out = std::io::BufWriter::with_capacity(1 << 20, std::io::stdout().lock());
+            produce(&mut out).and_then(|()| out.flush())
+        }
+        Some(path) => std::fs::File::create(path).and_then(|file| {
+            let mut file = std::io::BufWriter::with_capacity(1 << 20, file);
+            if path.ends_with(".gz") || path.ends_with(".wrz") {
+                let mut z = flate2::write::GzEncoder::new(file, flate2::Compression::default());
+                produce(&mut z)?;
+                z.finish()?.flush()
+            } else {
+                produce(&mut file)?;
+                file.flush()
+            }
+        }),
+    };
+    result.map_err(|e| {
+        if e.kind() != std::io::ErrorKind::BrokenPipe {
+            eprintln!("wrl: cannot write {}: {e}", path.unwrap_or("<stdout>"));
+        }
+        Outcome::Failed
+    })
+}
+
 /// Write `text` to `path` (`-` or `None` for standard output), gzip-compressed when the name ends
 /// in `.gz` or `.wrz`.
 pub fn write(path: Option<&str>, text: &str) -> Result<(), Outcome> {

@@ -68,15 +68,16 @@ pub fn run(args: &Args) -> Outcome {
             start.elapsed().as_secs_f64()
         );
     }
-    let text = vrml_runtime::write(&resolved.scene, &WriteOptions::default());
+    let written = io::stream(args.output.as_deref(), |w| {
+        vrml_runtime::write_to(&resolved.scene, &WriteOptions::default(), w)
+    });
     if chatty {
         eprintln!(
-            "wrl mountain: {:.1} MB in {:.2} s",
-            text.len() as f64 / 1e6,
+            "wrl mountain: written in {:.2} s",
             start.elapsed().as_secs_f64()
         );
     }
-    match io::write(args.output.as_deref(), &text) {
+    match written {
         Ok(()) => Outcome::Clean,
         Err(outcome) => outcome,
     }
