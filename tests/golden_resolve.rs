@@ -145,13 +145,24 @@ fn resolve_error_fixtures_report_every_error() {
 fn big_arrays_stream_and_round_trip() {
     let text = "#VRML V2.0 utf8\nShape { geometry FractMountain { n 700 roughness 1.5 seed 3 colorByHeight TRUE } }\n";
     let document = vrml_parser::parse(text).unwrap();
-    let scene = vrml_runtime::resolve(&document, &Options::default()).unwrap().scene;
+    let scene = vrml_runtime::resolve(&document, &Options::default())
+        .unwrap()
+        .scene;
     let written = vrml_runtime::write(&scene, &WriteOptions::default());
     let mut streamed = Vec::new();
     vrml_runtime::write_to(&scene, &WriteOptions::default(), &mut streamed).unwrap();
     assert_eq!(written.as_bytes(), streamed.as_slice());
-    assert!(written.len() > 5_000_000, "a big scene: {} bytes", written.len());
+    assert!(
+        written.len() > 5_000_000,
+        "a big scene: {} bytes",
+        written.len()
+    );
     let again = vrml_parser::parse(&written).unwrap();
-    let scene2 = vrml_runtime::resolve(&again, &Options::default()).unwrap().scene;
-    assert!(vrml_runtime::write(&scene2, &WriteOptions::default()) == written, "the big scene does not round-trip");
+    let scene2 = vrml_runtime::resolve(&again, &Options::default())
+        .unwrap()
+        .scene;
+    assert!(
+        vrml_runtime::write(&scene2, &WriteOptions::default()) == written,
+        "the big scene does not round-trip"
+    );
 }
