@@ -38,12 +38,9 @@ pub fn run(args: &Args) -> Outcome {
 }
 
 fn check(input: &io::Input, args: &Args, options: &Options) -> Outcome {
-    let document = match vrml_parser::parse_with(&input.text, options) {
+    let document = match input.parse(options) {
         Ok(document) => document,
-        Err(error) => {
-            eprint!("{}", error.render(&input.text, &input.name));
-            return Outcome::Errors;
-        }
+        Err(outcome) => return outcome,
     };
     for warning in &document.warnings {
         eprint!("{}", warning.render(&input.text, &input.name));

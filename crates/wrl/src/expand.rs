@@ -37,12 +37,9 @@ pub fn run(args: &Args) -> Outcome {
         Ok(input) => input,
         Err(outcome) => return outcome,
     };
-    let document = match vrml_parser::parse_with(&input.text, &options) {
+    let document = match input.parse(&options) {
         Ok(document) => document,
-        Err(error) => {
-            eprint!("{}", error.render(&input.text, &input.name));
-            return Outcome::Errors;
-        }
+        Err(outcome) => return outcome,
     };
     if !args.only.is_empty() {
         return splice(&input, &document, args);

@@ -42,6 +42,16 @@ pub fn read(path: &str, options: &Options) -> Result<Input, Outcome> {
     }
 }
 
+impl Input {
+    /// Parse the text; a syntax error is printed with its place and gives `Err(Errors)`.
+    pub fn parse(&self, options: &Options) -> Result<vrml_parser::Document<'_>, Outcome> {
+        vrml_parser::parse_with(&self.text, options).map_err(|error| {
+            eprint!("{}", error.render(&self.text, &self.name));
+            Outcome::Errors
+        })
+    }
+}
+
 /// Print a decoding error. Invalid UTF-8 is shown on its line: everything before the first bad
 /// byte is valid, so a lossy decoding has the same offsets up to there.
 fn report_decode_error(name: &str, bytes: &[u8], e: &ParseError, options: &Options) {
