@@ -89,7 +89,8 @@ pub struct Options<'a> {
     /// The resolved document's own location, as the loader understands it: the base of its
     /// relative EXTERNPROTO URLs (for [`FileLoader`], a file path).
     pub location: &'a str,
-    /// Most nodes a resolved scene may have, expansion included (default 10 million).
+    /// Most nodes a resolved scene may have, expansion included (default 2 million: real scenes
+    /// stay far below; an expansion bomb stops there).
     pub max_nodes: usize,
     /// Deepest nesting of PROTO instances inside PROTO bodies (default 64).
     pub max_proto_depth: usize,
@@ -106,7 +107,7 @@ impl Default for Options<'_> {
             natives: true,
             loader: None,
             location: "",
-            max_nodes: 10_000_000,
+            max_nodes: 2_000_000,
             max_proto_depth: 64,
             max_externproto_depth: 16,
             max_points: native::DEFAULT_MAX_POINTS,

@@ -46,6 +46,7 @@ pub fn resolve(document: &Document<'_>, options: &Options<'_>) -> Result<Resolve
         expanding_names: Vec::new(),
         checking: 0,
         route_set: HashSet::new(),
+        limits: Vec::new(),
         node_budget_reported: false,
     };
     let mut scope = Scope::file(SourceId(0), Rc::from(options.location));
@@ -54,10 +55,12 @@ pub fn resolve(document: &Document<'_>, options: &Options<'_>) -> Result<Resolve
     r.check_cycles();
     let Resolver {
         scene,
-        diagnostics,
+        mut diagnostics,
         sources,
+        limits,
         ..
     } = r;
+    diagnostics.extend(limits);
     let strict = options.strict;
     let (errors, warnings): (Vec<_>, Vec<_>) = diagnostics
         .into_iter()
@@ -189,6 +192,8 @@ pub(crate) struct Resolver<'a, 'o> {
     /// natives are not generated.
     pub checking: usize,
     pub route_set: HashSet<crate::scene::Route>,
+    /// Errors of the limits in `Options`, reported whatever expansion they happen in.
+    pub limits: Vec<Diagnostic>,
     node_budget_reported: bool,
 }
 
@@ -230,13 +235,17 @@ impl<'a> Resolver<'a, '_> {
         if self.scene.nodes.len() >= self.options.max_nodes {
             if !self.node_budget_reported {
                 self.node_budget_reported = true;
-                self.error(
-                    at,
-                    format!(
-                        "the scene has more than {} nodes (Options::max_nodes); stopped here",
+                // Kept apart: a limit met while expanding an instance is no repetition of a
+                // PROTO's own errors, which instance expansion leaves out.
+                self.limits.push(Diagnostic {
+                    severity: Severity::Error,
+                    message: format!(
+                        "the scene has more than {} nodes (Options::max_nodes): an expansion bomb? Stopped here",
                         self.options.max_nodes
                     ),
-                );
+                    location: at,
+                    labels: Vec::new(),
+                });
             }
             return None;
         }

@@ -1,0 +1,151 @@
+//! Hostile input, generated here (nothing big is stored): every case ends quickly with a clear
+//! error or a documented result, and never a panic, a hang or a stack overflow. (The full set
+//! of issue 5 — fuzzing, all limits — grows from this.)
+
+mod common;
+
+use std::time::{Duration, Instant};
+use vrml_runtime::Options;
+
+/// Parse and resolve `text`; returns whether it was accepted. Panics only if it took too long.
+fn run(name: &str, text: &str, limit: Duration) -> bool {
+    let start = Instant::now();
+    let accepted = match vrml_parser::parse(text) {
+        Err(_) => false,
+        Ok(document) => {
+            let _ = vrml_parser::canonical(&document);
+            match vrml_runtime::resolve(&document, &Options::default()) {
+                Ok(resolved) => {
+                    let _ = vrml_runtime::write(&resolved.scene, &Default::default());
+                    true
+                }
+                Err(_) => false,
+            }
+        }
+    };
+    assert!(start.elapsed() < limit, "{name} took {:?}", start.elapsed());
+    accepted
+}
+
+const H: &str = "#VRML V2.0 utf8\n";
+
+#[test]
+fn deep_nesting_of_every_kind_is_refused_quickly() {
+    let n = 100_000;
+    let cases = [
+        (
+            "brackets",
+            format!("{H}Group {{ children {} }}", "[".repeat(n)),
+        ),
+        (
+            "nodes",
+            format!("{H}{}{}", "Group { children ".repeat(n), "}".repeat(n)),
+        ),
+        (
+            "sfnodes",
+            format!("{H}{}{}", "Shape { appearance ".repeat(n), "}".repeat(n)),
+        ),
+        ("protos", format!("{H}{}", "PROTO P [] { ".repeat(n))),
+    ];
+    for (name, text) in cases {
+        assert!(!run(name, &text, Duration::from_secs(2)), "{name} accepted");
+    }
+}
+
+#[test]
+fn long_names_strings_and_odd_numbers_are_handled() {
+    let long_id = "x".repeat(1_000_000);
+    let long_string = "s".repeat(5_000_000);
+    assert!(run(
+        "long DEF name",
+        &format!("{H}DEF {long_id} Group {{}}"),
+        Duration::from_secs(2)
+    ));
+    assert!(run(
+        "long string",
+        &format!("{H}WorldInfo {{ title \"{long_string}\" }}"),
+        Duration::from_secs(2)
+    ));
+    // 1e400 is out of range for SFFloat: an error, not infinity.
+    assert!(!run(
+        "1e400",
+        &format!("{H}Transform {{ translation 1e400 0 0 }}"),
+        Duration::from_secs(1)
+    ));
+    // -0 is a number; 0x with 20 hex digits does not fit in an int32.
+    assert!(run(
+        "-0",
+        &format!("{H}Transform {{ translation -0 0 0 }}"),
+        Duration::from_secs(1)
+    ));
+    assert!(!run(
+        "long hex",
+        &format!("{H}Switch {{ whichChoice 0x{} }}", "F".repeat(20)),
+        Duration::from_secs(1)
+    ));
+}
+
+#[test]
+fn expansion_bombs_stop_at_the_limits() {
+    // A PROTO that instantiates the previous one ten times, nested nine deep: 10^9 nodes.
+    let mut text = String::from(H);
+    text.push_str("PROTO P0 [] { Group {} }\n");
+    for level in 1..=9 {
+        text.push_str(&format!(
+            "PROTO P{level} [] {{ Group {{ children [ {} ] }} }}\n",
+            format!("P{} {{}} ", level - 1).repeat(10)
+        ));
+    }
+    text.push_str("P9 {}\n");
+    let document = vrml_parser::parse(&text).unwrap();
+    let start = Instant::now();
+    let options = Options {
+        max_nodes: 100_000,
+        ..Options::default()
+    };
+    let e = vrml_runtime::resolve(&document, &options).unwrap_err();
+    assert!(
+        start.elapsed() < Duration::from_secs(10),
+        "the bomb took {:?}",
+        start.elapsed()
+    );
+    assert!(
+        e.errors
+            .iter()
+            .any(|d| d.message.contains("Options::max_nodes")),
+        "{e}"
+    );
+}
+
+#[test]
+fn use_cycles_and_bad_bytes_are_errors() {
+    assert!(!run(
+        "use cycle",
+        &format!("{H}DEF A Group {{ children [ Group {{ children USE A }} ] }}"),
+        Duration::from_secs(1)
+    ));
+    assert!(
+        vrml_parser::decode(b"#VRML V2.0 utf8\nGroup { } \xff\xfe", &Default::default()).is_err()
+    );
+    assert!(!run(
+        "NUL",
+        &format!("{H}Group {{ \0 }}"),
+        Duration::from_secs(1)
+    ));
+}
+
+#[test]
+fn every_prefix_of_real_fixtures_ends_cleanly() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures");
+    for file in [
+        "resolve/is-kinds.wrl",
+        "resolve/natives.wrl",
+        "parse/lexical.wrl",
+        "splice/mixed.wrl",
+    ] {
+        let text = std::fs::read_to_string(root.join(file)).unwrap();
+        for end in (0..=text.len()).filter(|&e| text.is_char_boundary(e)) {
+            run(file, &text[..end], Duration::from_secs(2));
+        }
+    }
+}
