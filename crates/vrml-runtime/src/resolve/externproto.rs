@@ -80,6 +80,10 @@ impl<'a> Resolver<'a, '_> {
             interface,
             urls,
             source: scope.source,
+            // Relative URLs are resolved against the file the declaration is written in. For a
+            // declaration inside a PROTO body, 4.5.3 says the file that instantiates the PROTO;
+            // the defining file is what library authors expect and what browsers do, so that is
+            // what this resolver does.
             location: scope.location.clone(),
             extern_depth: scope.extern_depth,
             state: RefCell::new(state),
