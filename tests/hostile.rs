@@ -56,11 +56,22 @@ fn deep_nesting_of_every_kind_is_refused_quickly() {
 fn long_names_strings_and_odd_numbers_are_handled() {
     let long_id = "x".repeat(1_000_000);
     let long_string = "s".repeat(5_000_000);
+    // Names: up to Options::max_name_bytes (4096) fine, longer a typed error.
     assert!(run(
+        "4096-byte DEF name",
+        &format!("{H}DEF {} Group {{}}", "x".repeat(4096)),
+        Duration::from_secs(1)
+    ));
+    assert!(!run(
         "long DEF name",
         &format!("{H}DEF {long_id} Group {{}}"),
         Duration::from_secs(2)
     ));
+    let e = vrml_parser::parse(&format!("{H}Group {{ {long_id} 1 }}")).unwrap_err();
+    assert!(e.to_string().contains("Options::max_name_bytes"), "{e}");
+    let huge_string = format!("{H}WorldInfo {{ title \"{}\" }}", "s".repeat(65 << 20));
+    let e = vrml_parser::parse(&huge_string).unwrap_err();
+    assert!(e.to_string().contains("Options::max_string_bytes"), "{e}");
     assert!(run(
         "long string",
         &format!("{H}WorldInfo {{ title \"{long_string}\" }}"),

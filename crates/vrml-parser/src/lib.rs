@@ -54,6 +54,10 @@ pub struct Options {
     pub max_decompressed_bytes: u64,
     /// Replace invalid UTF-8 by U+FFFD instead of failing (default false).
     pub lossy_utf8: bool,
+    /// Longest name (node, field, type, DEF) in bytes (default 4096).
+    pub max_name_bytes: usize,
+    /// Longest string in bytes, quotes included (default 64 MiB: inline Script code fits).
+    pub max_string_bytes: usize,
 }
 
 impl Default for Options {
@@ -63,6 +67,8 @@ impl Default for Options {
             max_input_bytes: 2 << 30,
             max_decompressed_bytes: 2 << 30,
             lossy_utf8: false,
+            max_name_bytes: 4096,
+            max_string_bytes: 64 << 20,
         }
     }
 }

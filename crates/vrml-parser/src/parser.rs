@@ -159,7 +159,45 @@ impl<'s, 'o> Parser<'s, 'o> {
                 self.lx.next_span(),
             ));
         }
-        Ok(self.lx.bump())
+        let token = self.lx.bump();
+        self.limit_name(&token)?;
+        Ok(token)
+    }
+
+    /// Names longer than `Options::max_name_bytes` are refused: no real file has them, and a
+    /// hostile one should not travel through every map and message of the resolver.
+    fn limit_name(&self, token: &Token<'s>) -> PResult<()> {
+        if token.text.len() > self.options.max_name_bytes {
+            let limit = self.options.max_name_bytes as u64;
+            let kind = ErrorKind::TooLarge {
+                size: token.text.len() as u64,
+                limit,
+                what: "Options::max_name_bytes, for a name",
+            };
+            return Err(ParseError::new(
+                kind,
+                Span::new(token.offset, token.offset + 1),
+            ));
+        }
+        Ok(())
+    }
+
+    /// A string, within `Options::max_string_bytes`.
+    fn string(&mut self) -> PResult<Token<'s>> {
+        let token = self.lx.string()?;
+        if token.text.len() > self.options.max_string_bytes {
+            let limit = self.options.max_string_bytes as u64;
+            let kind = ErrorKind::TooLarge {
+                size: token.text.len() as u64,
+                limit,
+                what: "Options::max_string_bytes, for a string",
+            };
+            return Err(ParseError::new(
+                kind,
+                Span::new(token.offset, token.offset + 1),
+            ));
+        }
+        Ok(token)
     }
 
     /// A node name (after DEF, USE, in a ROUTE). A reserved word here is unambiguous, and real
@@ -169,6 +207,7 @@ impl<'s, 'o> Parser<'s, 'o> {
             return self.expected(what);
         }
         let token = self.lx.bump();
+        self.limit_name(&token)?;
         if is_keyword(token.text) {
             self.warnings.push(Warning {
                 message: format!(
@@ -317,6 +356,7 @@ impl<'s, 'o> Parser<'s, 'o> {
             _ => {}
         }
         let name = self.lx.bump();
+        self.limit_name(&name)?;
         if self.at_word("IS") {
             let is = self.lx.bump();
             let target = self.name("an interface name after IS")?;
@@ -390,7 +430,7 @@ impl<'s, 'o> Parser<'s, 'o> {
     fn atom(&mut self) -> PResult<Option<Value<'s>>> {
         Ok(Some(match self.lx.peek() {
             Kind::Number => Value::Numbers(self.lx.numbers()?),
-            Kind::String => Value::String(self.lx.string()?),
+            Kind::String => Value::String(self.string()?),
             Kind::Word => match self.lx.word() {
                 "TRUE" | "FALSE" => Value::Bool(self.lx.bump()),
                 "NULL" => Value::Null(self.lx.bump()),
@@ -427,6 +467,7 @@ impl<'s, 'o> Parser<'s, 'o> {
             });
         }
         let type_token = self.lx.bump();
+        self.limit_name(&type_token)?;
         let name = self.name("a member name")?;
         let init = match context {
             DeclContext::ExternProto => DeclarationInit::None,
@@ -584,7 +625,7 @@ impl<'s, 'o> Parser<'s, 'o> {
                     if self.lx.peek() != Kind::String {
                         return self.expected("a string after META");
                     }
-                    tokens.push(self.lx.string()?);
+                    tokens.push(self.string()?);
                 }
             }
             "UNIT" => {
