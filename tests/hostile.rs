@@ -160,3 +160,39 @@ fn every_prefix_of_real_fixtures_ends_cleanly() {
         }
     }
 }
+
+/// Inputs the fuzz targets found problems with (`fixtures/fuzz/`, minimised by hand): each
+/// satisfies the property of the target that found it — the resolved output parses, resolves
+/// and prints the same again; the canonical form formats to itself.
+#[test]
+fn fuzz_regressions_hold_their_properties() {
+    let mut checked = 0;
+    for path in common::fixtures("fuzz") {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let Ok(document) = vrml_parser::parse(&text) else {
+            continue;
+        };
+        let pretty = vrml_parser::canonical(&document);
+        assert_eq!(
+            vrml_parser::canonical(&vrml_parser::parse(&pretty).unwrap()),
+            pretty,
+            "{}",
+            path.display()
+        );
+        if let Ok(resolved) = vrml_runtime::resolve(&document, &Options::default()) {
+            let written = vrml_runtime::write(&resolved.scene, &Default::default());
+            let again = vrml_parser::parse(&written).unwrap();
+            let scene = vrml_runtime::resolve(&again, &Options::default())
+                .unwrap_or_else(|e| panic!("{}: the output does not resolve: {e}", path.display()))
+                .scene;
+            assert_eq!(
+                vrml_runtime::write(&scene, &Default::default()),
+                written,
+                "{}",
+                path.display()
+            );
+        }
+        checked += 1;
+    }
+    assert!(checked >= 1);
+}

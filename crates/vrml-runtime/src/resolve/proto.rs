@@ -381,10 +381,13 @@ impl<'a> Resolver<'a, '_> {
         if depth >= self.options.max_proto_depth {
             return;
         }
+        let scene = &self.scene;
         let mark = (
-            self.scene.nodes.len(),
-            self.scene.hidden.len(),
-            self.scene.routes.len(),
+            scene.nodes.len(),
+            scene.hidden.len(),
+            scene.routes.len(),
+            scene.extension_fields.len(),
+            scene.verbatim_routes.len(),
         );
         self.checking += 1;
         let values = self.fill_defaults(proto, vec![None; proto.interface.len()], depth);
@@ -395,6 +398,9 @@ impl<'a> Resolver<'a, '_> {
         for route in self.scene.routes.drain(mark.2..) {
             self.route_set.remove(&route);
         }
+        // Everything the check made goes, the kept-verbatim parts too.
+        self.scene.extension_fields.truncate(mark.3);
+        self.scene.verbatim_routes.truncate(mark.4);
     }
 
     /// The interface member of `proto` named by `name`, or an error.

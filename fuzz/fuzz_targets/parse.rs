@@ -1,0 +1,12 @@
+//! Parse never panics, and what parses prints back byte for byte.
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+
+fuzz_target!(|data: &[u8]| {
+    let options = vrml_parser::Options { max_decompressed_bytes: 1 << 24, ..Default::default() };
+    if let Ok(text) = vrml_parser::decode(data, &options) {
+        if let Ok(document) = vrml_parser::parse_with(&text, &options) {
+            assert_eq!(document.to_string(), *text);
+        }
+    }
+});
