@@ -46,7 +46,7 @@ pub fn resolve(document: &Document<'_>, options: &Options<'_>) -> Result<Resolve
         expanding_names: Vec::new(),
         checking: 0,
         route_set: HashSet::new(),
-        limits: Vec::new(),
+        reported: HashSet::new(),
         node_budget_reported: false,
     };
     let mut scope = Scope::file(SourceId(0), Rc::from(options.location));
@@ -55,12 +55,10 @@ pub fn resolve(document: &Document<'_>, options: &Options<'_>) -> Result<Resolve
     r.check_cycles();
     let Resolver {
         scene,
-        mut diagnostics,
+        diagnostics,
         sources,
-        limits,
         ..
     } = r;
-    diagnostics.extend(limits);
     let strict = options.strict;
     let (errors, warnings): (Vec<_>, Vec<_>) = diagnostics
         .into_iter()
@@ -192,14 +190,14 @@ pub(crate) struct Resolver<'a, 'o> {
     /// natives are not generated.
     pub checking: usize,
     pub route_set: HashSet<crate::scene::Route>,
-    /// Errors of the limits in `Options`, reported whatever expansion they happen in.
-    pub limits: Vec<Diagnostic>,
+    /// Every (place, message) reported so far.
+    reported: HashSet<(Location, String)>,
     node_budget_reported: bool,
 }
 
 impl<'a> Resolver<'a, '_> {
     pub fn error(&mut self, location: Location, message: String) {
-        self.diagnostics.push(Diagnostic {
+        self.report(Diagnostic {
             severity: Severity::Error,
             message,
             location,
@@ -213,7 +211,7 @@ impl<'a> Resolver<'a, '_> {
         message: String,
         labels: Vec<(Location, String)>,
     ) {
-        self.diagnostics.push(Diagnostic {
+        self.report(Diagnostic {
             severity: Severity::Error,
             message,
             location,
@@ -222,7 +220,7 @@ impl<'a> Resolver<'a, '_> {
     }
 
     pub fn warn(&mut self, location: Location, message: String) {
-        self.diagnostics.push(Diagnostic {
+        self.report(Diagnostic {
             severity: Severity::Warning,
             message,
             location,
@@ -230,22 +228,25 @@ impl<'a> Resolver<'a, '_> {
         });
     }
 
+    /// Keep a diagnostic, once: a PROTO body is resolved again for every instance (and once at
+    /// its definition), and the same message at the same place is one finding.
+    fn report(&mut self, diagnostic: Diagnostic) {
+        let key = (diagnostic.location, diagnostic.message.clone());
+        if self.reported.insert(key) {
+            self.diagnostics.push(diagnostic);
+        }
+    }
+
     /// Add a node to the arena, within `Options::max_nodes` (an expansion bomb stops here).
     pub fn add(&mut self, node: Node, at: Location) -> Option<NodeId> {
         if self.scene.nodes.len() >= self.options.max_nodes {
             if !self.node_budget_reported {
                 self.node_budget_reported = true;
-                // Kept apart: a limit met while expanding an instance is no repetition of a
-                // PROTO's own errors, which instance expansion leaves out.
-                self.limits.push(Diagnostic {
-                    severity: Severity::Error,
-                    message: format!(
-                        "the scene has more than {} nodes (Options::max_nodes): an expansion bomb? Stopped here",
-                        self.options.max_nodes
-                    ),
-                    location: at,
-                    labels: Vec::new(),
-                });
+                let message = format!(
+                    "the scene has more than {} nodes (Options::max_nodes): an expansion bomb? Stopped here",
+                    self.options.max_nodes
+                );
+                self.error(at, message);
             }
             return None;
         }

@@ -246,24 +246,11 @@ impl<'a> Resolver<'a, '_> {
                 BodyElement::ExternProto(e) => self.define_externproto(e, scope),
             }
         }
-        let before = self.diagnostics.len();
+        // What the PROTO itself gets wrong was reported when it was defined (`check_proto`);
+        // each instance would repeat it, and `Resolver::report` keeps each diagnostic once.
+        // What depends on this instance's values (a native's `n IS size` with size 1) is new.
         let values = self.fill_defaults(proto, values, scope.depth);
         let (roots, connections) = self.expand(proto, values, scope.depth);
-        // What the PROTO itself (interface defaults, body) gets wrong was reported once, when it was defined
-        // (`check_proto`); each instance would only repeat it.
-        let body = proto
-            .syntax
-            .keyword
-            .span()
-            .to(proto.syntax.close_body.span());
-        let mut position = 0;
-        self.diagnostics.retain(|d| {
-            let inside = d.location.source == proto.source
-                && d.location.span.start >= body.start
-                && d.location.span.end <= body.end;
-            position += 1;
-            position <= before || !inside
-        });
         let info = InstanceInfo {
             interface: proto
                 .interface
