@@ -41,8 +41,9 @@ pub struct WriteOptions {
 /// ```
 ///
 /// # Layout
-/// * `#VRML V2.0 utf8`, then the unloaded EXTERNPROTOs, the root nodes in order, the hidden nodes
-///   (see below) and last the ROUTEs, so that every ROUTE comes after both of its nodes (4.6).
+/// * `#VRML V2.0 utf8`, then the root nodes in order, the hidden nodes (see below) and last the
+///   ROUTEs, so that every ROUTE comes after both of its nodes (4.6). An unloaded EXTERNPROTO
+///   with instances is declared just before the root that holds its first instance.
 /// * A node is `Type {`, one field per line two spaces deeper, `}`; without fields `Type {}`.
 /// * SF values stay on the field's line. MF values are `[]` when empty and `[ a b ]` on the
 ///   field's line when that fits in 80 columns; otherwise `[`, the items packed into lines of 80
@@ -100,38 +101,6 @@ pub fn write_to(
     let plan = Plan::new(scene, options);
     let mut out = String::with_capacity(plan.size.min(FLUSH_AT * 2));
     out.push_str("#VRML V2.0 utf8\n");
-    // Only the unloaded EXTERNPROTOs that have instances: one met only in a PROTO nobody
-    // instantiated has no place in a flat scene.
-    let used: Vec<bool> = {
-        let mut used = vec![false; scene.extern_protos.len()];
-        for node in &scene.nodes {
-            if let NodeKind::ExternProto(i) = node.kind
-                && let Some(u) = used.get_mut(i)
-            {
-                *u = true;
-            }
-        }
-        used
-    };
-    for (decl, _) in scene.extern_protos.iter().zip(&used).filter(|(_, u)| **u) {
-        out.push_str("EXTERNPROTO ");
-        out.push_str(&decl.name);
-        if decl.interface.is_empty() {
-            out.push_str(" []");
-        } else {
-            out.push_str(" [\n");
-            for d in &decl.interface {
-                indent(&mut out, Level(1));
-                push_declaration(&mut out, d);
-                out.push('\n');
-            }
-            out.push(']');
-        }
-        out.push(' ');
-        let col = line_width(&out);
-        mf_string(&mut out, &decl.urls, col, Level(0));
-        out.push('\n');
-    }
     let mut printer = Printer {
         plan: &plan,
         written: vec![false; scene.nodes.len() + 1],
@@ -140,9 +109,19 @@ pub fn write_to(
         sink,
         failed: None,
     };
-    for &root in &scene.roots {
+    // Only the unloaded EXTERNPROTOs that have instances, each before its first one: one met
+    // only in a PROTO nobody instantiated has no place in a flat scene.
+    for (position, &root) in scene.roots.iter().enumerate() {
+        for &i in plan.extern_before.get(position).into_iter().flatten() {
+            push_externproto(&mut printer.out, &scene.extern_protos[i]);
+        }
         if printer.plan.node(root).is_some() {
             printer.run(Task::Node(root, Level(0)));
+        }
+    }
+    if let Some(uses) = plan.extern_before.get(scene.roots.len()) {
+        for &i in uses {
+            push_externproto(&mut printer.out, &scene.extern_protos[i]);
         }
     }
     if printer.plan.switch.is_some() {
@@ -177,6 +156,27 @@ pub fn write_to(
         out.push('\n');
     }
     sink.write_all(out.as_bytes())
+}
+
+/// `EXTERNPROTO Name [ interface ] [ urls ]` on lines of their own.
+fn push_externproto(out: &mut String, decl: &crate::scene::ExternProtoDecl) {
+    out.push_str("EXTERNPROTO ");
+    out.push_str(&decl.name);
+    if decl.interface.is_empty() {
+        out.push_str(" []");
+    } else {
+        out.push_str(" [\n");
+        for d in &decl.interface {
+            indent(out, Level(1));
+            push_declaration(out, d);
+            out.push('\n');
+        }
+        out.push(']');
+    }
+    out.push(' ');
+    let col = line_width(out);
+    mf_string(out, &decl.urls, col, Level(0));
+    out.push('\n');
 }
 
 /// The printer hands its text to the sink when it holds this many bytes.
@@ -221,6 +221,10 @@ struct Plan<'a> {
     size: usize,
     /// The browser-extension fields of each node that has some, as written.
     extras: std::collections::HashMap<NodeId, Vec<&'a str>>,
+    /// For each root (and, last, the hidden nodes' Switch), the unloaded EXTERNPROTOs whose
+    /// first instance in print order is in it: each declaration is written just before that
+    /// root, so an unknown node of the same name written before it stays unknown.
+    extern_before: Vec<Vec<usize>>,
 }
 
 impl<'a> Plan<'a> {
@@ -233,6 +237,7 @@ impl<'a> Plan<'a> {
             names: vec![None; n + 1],
             size: 64,
             extras: std::collections::HashMap::new(),
+            extern_before: Vec::new(),
         };
         for (id, text) in &scene.extension_fields {
             plan.extras.entry(*id).or_default().push(text.as_str());
@@ -244,36 +249,55 @@ impl<'a> Plan<'a> {
         let mut refs = vec![0u32; n];
         let mut order = Vec::new();
         let mut stack: Vec<NodeId> = Vec::new();
-        let mut walk = |plan: &mut Plan<'a>, start: NodeId, refs: &mut Vec<u32>| {
-            stack.push(start);
-            while let Some(id) = stack.pop() {
-                let count = &mut refs[id.index()];
-                *count = count.saturating_add(1);
-                if *count > 1 {
-                    continue;
-                }
-                order.push(id);
-                let node = &scene.nodes[id.index()];
-                let entries = plan.entries(id, node);
-                plan.size += estimate(node, &entries);
-                let first = stack.len();
-                for e in &entries {
-                    if let Some(v) = e.value() {
-                        stack.extend(v.nodes().iter().copied().filter(|&c| valid(c)));
+        let mut walk =
+            |plan: &mut Plan<'a>, start: NodeId, refs: &mut Vec<u32>, order: &mut Vec<NodeId>| {
+                stack.push(start);
+                while let Some(id) = stack.pop() {
+                    let count = &mut refs[id.index()];
+                    *count = count.saturating_add(1);
+                    if *count > 1 {
+                        continue;
                     }
+                    order.push(id);
+                    let node = &scene.nodes[id.index()];
+                    let entries = plan.entries(id, node);
+                    plan.size += estimate(node, &entries);
+                    let first = stack.len();
+                    for e in &entries {
+                        if let Some(v) = e.value() {
+                            stack.extend(v.nodes().iter().copied().filter(|&c| valid(c)));
+                        }
+                    }
+                    // The stack pops last-in first, so put the children in reverse.
+                    stack[first..].reverse();
                 }
-                // The stack pops last-in first, so put the children in reverse.
-                stack[first..].reverse();
+            };
+        let mut declared = vec![false; scene.extern_protos.len()];
+        let first_uses = |order: &[NodeId], declared: &mut Vec<bool>| -> Vec<usize> {
+            let mut uses = Vec::new();
+            for id in order {
+                if let NodeKind::ExternProto(i) = scene.nodes[id.index()].kind
+                    && let Some(d) = declared.get_mut(i)
+                    && !*d
+                {
+                    *d = true;
+                    uses.push(i);
+                }
             }
+            uses
         };
         for &root in &scene.roots {
+            let seen = order.len();
             if valid(root) {
-                walk(&mut plan, root, &mut refs);
+                walk(&mut plan, root, &mut refs, &mut order);
             }
+            let uses = first_uses(&order[seen..], &mut declared);
+            plan.extern_before.push(uses);
         }
+        let hidden_from = order.len();
         let mut choice: Vec<NodeId> = scene.hidden.iter().copied().filter(|&h| valid(h)).collect();
         for &h in &choice {
-            walk(&mut plan, h, &mut refs);
+            walk(&mut plan, h, &mut refs, &mut order);
         }
         let mut routed = vec![false; n];
         for route in &scene.routes {
@@ -285,10 +309,12 @@ impl<'a> Plan<'a> {
                 if refs[end.index()] == 0 {
                     // Neither printed nor below a printed node: keep it alive with the hidden.
                     choice.push(end);
-                    walk(&mut plan, end, &mut refs);
+                    walk(&mut plan, end, &mut refs, &mut order);
                 }
             }
         }
+        let uses = first_uses(&order[hidden_from..], &mut declared);
+        plan.extern_before.push(uses);
         if !choice.is_empty() {
             plan.size += 32 + 16 * choice.len();
             plan.switch = nodes::builtin("Switch").map(|iface| Node {
