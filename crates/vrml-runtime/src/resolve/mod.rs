@@ -47,6 +47,7 @@ pub fn resolve(document: &Document<'_>, options: &Options<'_>) -> Result<Resolve
         checking: 0,
         route_set: HashSet::new(),
         reported: HashSet::new(),
+        instances: Vec::new(),
         node_budget_reported: false,
     };
     let mut scope = Scope::file(SourceId(0), Rc::from(options.location));
@@ -190,6 +191,8 @@ pub(crate) struct Resolver<'a, 'o> {
     /// natives are not generated.
     pub checking: usize,
     pub route_set: HashSet<crate::scene::Route>,
+    /// The instances being expanded, innermost last.
+    pub instances: Vec<Location>,
     /// Every (place, message) reported so far.
     reported: HashSet<(Location, String)>,
     node_budget_reported: bool,
@@ -230,9 +233,16 @@ impl<'a> Resolver<'a, '_> {
 
     /// Keep a diagnostic, once: a PROTO body is resolved again for every instance (and once at
     /// its definition), and the same message at the same place is one finding.
-    fn report(&mut self, diagnostic: Diagnostic) {
+    fn report(&mut self, mut diagnostic: Diagnostic) {
         let key = (diagnostic.location, diagnostic.message.clone());
         if self.reported.insert(key) {
+            // Found while expanding an instance (and not at the PROTO's own check): what went
+            // wrong may come from the instance's values, so show it too.
+            if let Some(&at) = self.instances.last()
+                && at != diagnostic.location
+            {
+                diagnostic.labels.push((at, "in this instance".to_string()));
+            }
             self.diagnostics.push(diagnostic);
         }
     }

@@ -250,7 +250,9 @@ impl<'a> Resolver<'a, '_> {
         // each instance would repeat it, and `Resolver::report` keeps each diagnostic once.
         // What depends on this instance's values (a native's `n IS size` with size 1) is new.
         let values = self.fill_defaults(proto, values, scope.depth);
+        self.instances.push(at);
         let (roots, connections) = self.expand(proto, values, scope.depth);
+        self.instances.pop();
         let info = InstanceInfo {
             interface: proto
                 .interface
