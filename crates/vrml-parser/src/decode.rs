@@ -25,7 +25,13 @@ pub fn decode<'b>(bytes: &'b [u8], options: &Options) -> Result<Cow<'b, str>, Pa
         ));
     }
     let bytes: Cow<'b, [u8]> = if bytes.starts_with(&[0x1f, 0x8b]) {
-        Cow::Owned(inflate(bytes, options.max_decompressed_bytes)?)
+        let by_ratio = (bytes.len() as u64)
+            .saturating_mul(options.max_inflation)
+            .max(64 << 20);
+        Cow::Owned(inflate(
+            bytes,
+            options.max_decompressed_bytes.min(by_ratio),
+        )?)
     } else {
         Cow::Borrowed(bytes)
     };
@@ -79,7 +85,7 @@ fn inflate(bytes: &[u8], limit: u64) -> Result<Vec<u8>, ParseError> {
         return Err(too_large(
             out.len() as u64,
             limit,
-            "Options::max_decompressed_bytes",
+            "Options::max_decompressed_bytes and max_inflation",
         ));
     }
     Ok(out)
@@ -146,6 +152,17 @@ mod tests {
             ),
             "{e}"
         );
+    }
+
+    #[test]
+    fn a_small_gzip_cannot_inflate_past_its_ratio() {
+        // 200 MB of "0 " compresses to about 200 kB: over 100 times its size.
+        let z = gzip(&b"0 ".repeat(100_000_000));
+        let e = decode(&z, &Options::default()).unwrap_err();
+        assert!(matches!(e.kind, ErrorKind::TooLarge { .. }), "{e}");
+        // A real-world ratio passes.
+        let z = gzip(b"#VRML V2.0 utf8\nGroup {}\n");
+        assert!(decode(&z, &Options::default()).is_ok());
     }
 
     #[test]

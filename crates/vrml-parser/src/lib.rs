@@ -52,6 +52,10 @@ pub struct Options {
     pub max_input_bytes: u64,
     /// Largest text a gzip input may inflate to (default 2 GiB).
     pub max_decompressed_bytes: u64,
+    /// How many times its own size a gzip input may inflate to, beyond the first 64 MiB
+    /// (default 100). VRML compresses 3 to 10 times; a bomb compresses a thousand times, so a
+    /// small gzip cannot become gigabytes.
+    pub max_inflation: u64,
     /// Replace invalid UTF-8 by U+FFFD instead of failing (default false).
     pub lossy_utf8: bool,
     /// Longest name (node, field, type, DEF) in bytes (default 4096).
@@ -66,6 +70,7 @@ impl Default for Options {
             max_depth: 512,
             max_input_bytes: 2 << 30,
             max_decompressed_bytes: 2 << 30,
+            max_inflation: 100,
             lossy_utf8: false,
             max_name_bytes: 4096,
             max_string_bytes: 64 << 20,
