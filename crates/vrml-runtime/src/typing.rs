@@ -134,7 +134,7 @@ pub(crate) fn default_value(node: &NodeInterface, field: &str) -> Option<&'stati
 
 /// Type a member's default text. SFNode defaults are all `NULL` and MFNode defaults all `[]` in
 /// clause 6, so those are not parsed; events have no default.
-fn parse_default(member: &Member) -> Result<Typed, String> {
+pub(crate) fn parse_default(member: &Member) -> Result<Typed, String> {
     if !member.access.has_value() {
         return Err(format!("{} is an event and has no default", member.name));
     }

@@ -91,3 +91,20 @@ pub fn interface(kind: NativeKind) -> &'static NodeInterface {
         NativeKind::FractMountain => &FRACT_MOUNTAIN,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every default of the natives' interfaces is a valid value of its type.
+    #[test]
+    fn native_defaults_type() {
+        for iface in [&TRIANGLE_GRID, &FRACT_MOUNTAIN] {
+            for m in iface.members {
+                let typed = crate::typing::parse_default(m)
+                    .unwrap_or_else(|e| panic!("{}.{}: {e}", iface.name, m.name));
+                assert_eq!(typed.value.field_type(), m.ty, "{}.{}", iface.name, m.name);
+            }
+        }
+    }
+}

@@ -169,38 +169,16 @@ fn set(fields: &mut [Field], name: &str, value: FieldValue) {
     }
 }
 
-/// The defaults of a native's interface (the `default` texts of [`interface`], typed).
+/// The defaults of a native's interface: its `default` texts, typed like the built-ins' (one
+/// table, so the interface the docs show and the values used cannot disagree).
 fn native_defaults(kind: NativeKind) -> Vec<Field> {
-    use FieldValue::*;
-    let values: Vec<(&'static str, FieldValue)> = match kind {
-        NativeKind::TriangleGrid => vec![
-            ("n", SFInt32(2)),
-            ("height", MFFloat(Vec::new())),
-            ("spacing", SFFloat(1.0)),
-            ("colorByHeight", SFBool(false)),
-            ("normals", SFBool(false)),
-            ("solid", SFBool(false)),
-            ("ccw", SFBool(true)),
-            ("creaseAngle", SFFloat(1.0)),
-        ],
-        NativeKind::FractMountain => vec![
-            ("type", SFInt32(0)),
-            ("n", SFInt32(65)),
-            ("roughness", SFFloat(1.0)),
-            ("seed", SFInt32(0)),
-            ("height", SFFloat(native::AUTO_HEIGHT)),
-            ("spacing", SFFloat(1.0)),
-            ("colorByHeight", SFBool(false)),
-            ("normals", SFBool(false)),
-            ("solid", SFBool(false)),
-            ("creaseAngle", SFFloat(1.0)),
-        ],
-    };
-    values
-        .into_iter()
-        .map(|(name, value)| Field {
-            name: Cow::Borrowed(name),
-            value,
+    interface(kind)
+        .members
+        .iter()
+        .map(|m| Field {
+            name: Cow::Borrowed(m.name),
+            value: crate::typing::parse_default(m)
+                .map_or_else(|_| FieldValue::initial(m.ty), |t| t.value),
             given: false,
         })
         .collect()
