@@ -316,7 +316,7 @@ impl<'s> Lexer<'s> {
             Kind::String => "a string".to_string(),
             Kind::Bad => match rest.chars().next() {
                 Some(c) if c.is_control() => format!("control character U+{:04X}", c as u32),
-                Some(c) => format!("`{c}`"),
+                Some(c) => format!("`{c}`, a character allowed only in strings and comments"),
                 None => "end of file".to_string(),
             },
             _ => format!("`{}`", &rest[..1]),

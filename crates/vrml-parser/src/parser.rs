@@ -129,6 +129,34 @@ impl<'s, 'o> Parser<'s, 'o> {
         self.error_expected(&format!("`{{` after node type `{type_name}`"))
     }
 
+    /// `expected`, found at a token that shows an opening bracket was never closed (the end of
+    /// the file, or a closing bracket of the other kind): the error points there too.
+    #[cold]
+    #[inline(never)]
+    fn error_unclosed(&mut self, expected: &str, open: Span, what: String) -> ParseError {
+        let mut e = self.error_expected(expected);
+        e.labels.push(Label {
+            span: open,
+            message: what,
+        });
+        e
+    }
+
+    /// At a word that cannot start a value: a capitalised one reads as a node type whose `{`
+    /// is missing (`geometry Box '`), and the error names what stands where the `{` should be.
+    #[cold]
+    #[inline(never)]
+    fn error_not_a_value(&mut self, expected: &str) -> ParseError {
+        if self.lx.peek() == Kind::Word {
+            let word = self.lx.word();
+            if !is_keyword(word) && word.starts_with(|c: char| c.is_ascii_uppercase()) {
+                let type_name = self.lx.bump();
+                return self.error_no_brace(type_name.text);
+            }
+        }
+        self.error_expected(expected)
+    }
+
     /// Take the next token if it is `kind`, else fail with `expected`.
     fn expect(&mut self, kind: Kind, expected: &str) -> PResult<Token<'s>> {
         if self.lx.peek() == kind {
@@ -321,14 +349,13 @@ impl<'s, 'o> Parser<'s, 'o> {
         let close = loop {
             match self.lx.peek() {
                 Kind::RBrace => break self.lx.bump(),
-                Kind::Word => body.push(self.body_element()?),
-                Kind::Eof => {
-                    let mut e = self.expected::<()>("a field name or `}`").unwrap_err();
-                    e.labels.push(Label {
-                        span: open.span(),
-                        message: format!("the body of this `{}` is not closed", type_name.text),
-                    });
-                    return Err(e);
+                Kind::Word => {
+                    let element = self.body_element(body.last())?;
+                    body.push(element);
+                }
+                Kind::Eof | Kind::RBracket => {
+                    let what = format!("the body of this `{}` is not closed", type_name.text);
+                    return Err(self.error_unclosed("a field name or `}`", open.span(), what));
                 }
                 _ => return self.expected("a field name or `}`"),
             }
@@ -342,7 +369,9 @@ impl<'s, 'o> Parser<'s, 'o> {
         })
     }
 
-    fn body_element(&mut self) -> PResult<BodyElement<'s>> {
+    /// One field, IS, ROUTE, PROTO or declaration of a node body; `previous` is the element
+    /// before it, which an error about a missing value may be about.
+    fn body_element(&mut self, previous: Option<&BodyElement<'s>>) -> PResult<BodyElement<'s>> {
         match self.lx.word() {
             "ROUTE" => return Ok(BodyElement::Route(Box::new(self.route()?))),
             "PROTO" => return Ok(BodyElement::Proto(Box::new(self.proto()?))),
@@ -373,6 +402,20 @@ impl<'s, 'o> Parser<'s, 'o> {
                     message: "found here".into(),
                 });
                 e.span = name.span();
+                if let Some(BodyElement::Field {
+                    name: field,
+                    value: Value::Numbers(numbers),
+                }) = previous
+                {
+                    let end = numbers.offset + numbers.text.len();
+                    e.labels.push(Label {
+                        span: Span::new(end.saturating_sub(1), end),
+                        message: format!(
+                            "the numbers of `{}` end here: `{}` is not a number",
+                            field.text, name.text
+                        ),
+                    });
+                }
             }
             e
         })?;
@@ -389,13 +432,9 @@ impl<'s, 'o> Parser<'s, 'o> {
                 let close = loop {
                     match self.lx.peek() {
                         Kind::RBracket => break self.lx.bump(),
-                        Kind::Eof => {
-                            let mut e = self.expected::<()>("a value or `]`").unwrap_err();
-                            e.labels.push(Label {
-                                span: open.span(),
-                                message: "this `[` is not closed".into(),
-                            });
-                            return Err(e);
+                        Kind::Eof | Kind::RBrace => {
+                            let what = "this `[` is not closed".to_string();
+                            return Err(self.error_unclosed("a value or `]`", open.span(), what));
                         }
                         _ => match self.atom()? {
                             Some(item) => items.push(item),
@@ -412,7 +451,7 @@ impl<'s, 'o> Parser<'s, 'o> {
                                 });
                                 items.push(Value::Word(word));
                             }
-                            None => return self.expected("a value or `]`"),
+                            None => return Err(self.error_not_a_value("a value or `]`")),
                         },
                     }
                 };
@@ -421,7 +460,7 @@ impl<'s, 'o> Parser<'s, 'o> {
             }
             _ => match self.atom()? {
                 Some(value) => Ok(value),
-                None => self.expected(&format!("a value for `{field}`")),
+                None => Err(self.error_not_a_value(&format!("a value for `{field}`"))),
             },
         }
     }
@@ -502,6 +541,11 @@ impl<'s, 'o> Parser<'s, 'o> {
                 Kind::Word if AccessKind::from_keyword(self.lx.word()).is_some() => {
                     decls.push(self.declaration(context)?);
                 }
+                Kind::Eof | Kind::LBrace => {
+                    let expected = "`eventIn`, `eventOut`, `field`, `exposedField` or `]`";
+                    let what = "this interface `[` is not closed".to_string();
+                    return Err(self.error_unclosed(expected, open.span(), what));
+                }
                 _ => return self.expected("`eventIn`, `eventOut`, `field`, `exposedField` or `]`"),
             }
         }
@@ -518,7 +562,16 @@ impl<'s, 'o> Parser<'s, 'o> {
         self.enter(keyword.span())?;
         let (open_interface, interface, close_interface) = self.interface(DeclContext::Proto)?;
         let open_body = self.expect(Kind::LBrace, "`{` to open the PROTO body")?;
-        let body = self.statements(Kind::RBrace)?;
+        let body = self.statements(Kind::RBrace).map_err(|mut e| {
+            if e.span.start == e.span.end && e.span.start == self.lx.offset() {
+                // The end of the file inside the body.
+                e.labels.push(Label {
+                    span: open_body.span(),
+                    message: format!("the body of PROTO `{}` is not closed", name.text),
+                });
+            }
+            e
+        })?;
         let close_body = self.lx.bump();
         self.leave();
         // 4.8.3: the body holds at least one node, and (IS grammar) its first node is not a USE.
