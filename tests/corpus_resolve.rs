@@ -9,8 +9,7 @@
 
 mod common;
 
-use std::path::Path;
-use vrml_runtime::{FileLoader, Options, WriteOptions};
+use vrml_runtime::{Options, WriteOptions};
 
 /// Files of the corpus (`valid` or `unknown-nodes`) that VRML97 rejects after all, each checked
 /// by hand. Most are X3D content under a VRML97 header, written by Titania; OpenVRML's bad
@@ -64,31 +63,6 @@ const NOT_VALID_AFTER_ALL: &[(&str, &str)] = &[
     ),
 ];
 
-fn resolve(
-    root: &Path,
-    path: &str,
-    strict: bool,
-) -> Option<(
-    String,
-    Result<vrml_runtime::Resolved, vrml_runtime::ResolveError>,
-)> {
-    let raw = std::fs::read(root.join(path)).ok()?;
-    let text = vrml_parser::decode(&raw, &vrml_parser::Options::default())
-        .ok()?
-        .into_owned();
-    let document = vrml_parser::parse(&text).ok()?;
-    let loader = FileLoader::new(root.to_path_buf());
-    let location = root.join(path).to_string_lossy().into_owned();
-    let options = Options {
-        strict,
-        loader: Some(&loader),
-        location: &location,
-        ..Options::default()
-    };
-    let result = vrml_runtime::resolve(&document, &options);
-    Some((text, result))
-}
-
 #[test]
 fn corpus_valid_files_resolve_expand_and_resolve_again() {
     let Some(root) = common::corpus() else { return };
@@ -97,7 +71,7 @@ fn corpus_valid_files_resolve_expand_and_resolve_again() {
         if !matches!(row.expect.as_str(), "valid" | "unknown-nodes") {
             continue;
         }
-        let Some((text, result)) = resolve(&root, &row.path, false) else {
+        let Some((text, result)) = common::resolve(&root, &row.path, false) else {
             failures.push(format!("{}: does not parse", row.path));
             continue;
         };
@@ -227,7 +201,7 @@ fn openvrml_suite_good_resolves_and_bad_fails_at_the_quoted_place() {
         // An unknown node type is kept with a warning by design (issue: "kept verbatim"); the
         // suite's rejection is what `strict` gives.
         let strict = kind == "bad/unrecognized-node.wrl";
-        let Some((text, result)) = resolve(&root, &row.path, strict) else {
+        let Some((text, result)) = common::resolve(&root, &row.path, strict) else {
             failures.push(format!("{}: does not parse", row.path));
             continue;
         };

@@ -189,3 +189,30 @@ pub fn sibling(fixture: &Path, suffix: &str) -> PathBuf {
         .unwrap_or(name);
     fixture.with_file_name(format!("{stem}{suffix}"))
 }
+
+/// Decode, parse and resolve a corpus file with EXTERNPROTOs loaded from inside the corpus only;
+/// `None` when it does not decode or parse.
+pub fn resolve(
+    root: &Path,
+    path: &str,
+    strict: bool,
+) -> Option<(
+    String,
+    Result<vrml_runtime::Resolved, vrml_runtime::ResolveError>,
+)> {
+    let raw = std::fs::read(root.join(path)).ok()?;
+    let text = vrml_parser::decode(&raw, &vrml_parser::Options::default())
+        .ok()?
+        .into_owned();
+    let document = vrml_parser::parse(&text).ok()?;
+    let loader = vrml_runtime::FileLoader::new(root.to_path_buf());
+    let location = root.join(path).to_string_lossy().into_owned();
+    let options = vrml_runtime::Options {
+        strict,
+        loader: Some(&loader),
+        location: &location,
+        ..vrml_runtime::Options::default()
+    };
+    let result = vrml_runtime::resolve(&document, &options);
+    Some((text, result))
+}

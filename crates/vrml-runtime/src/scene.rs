@@ -141,6 +141,8 @@ pub struct ExternProtoDecl {
     pub interface: Vec<Declaration>,
     /// Its URL list, as given.
     pub urls: Vec<String>,
+    /// Where it is declared (its name), when it comes from a file.
+    pub location: Option<Location>,
 }
 
 impl Scene {

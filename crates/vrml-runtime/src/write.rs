@@ -1540,11 +1540,13 @@ ROUTE _2.fraction_changed TO _3.set_fraction
                 "urn:inet:example.org:Torus".into(),
                 "torus.wrl#Torus".into(),
             ],
+            location: None,
         });
         s.extern_protos.push(ExternProtoDecl {
             name: "Empty".into(),
             interface: vec![],
             urls: vec![],
+            location: None,
         });
         let field = |name: &'static str, value, given| Field {
             name: Cow::Borrowed(name),

@@ -157,6 +157,7 @@ impl<'a> Resolver<'a, '_> {
                         })
                         .collect(),
                     urls: def.urls.clone(),
+                    location: Some(at),
                 });
                 State::Unloaded(self.scene.extern_protos.len() - 1)
             }

@@ -66,7 +66,46 @@ where
     }
 }
 
+impl Dir {
+    /// Whether a member of kind `access` can be named in this direction.
+    pub fn fits(self, access: AccessKind) -> bool {
+        match self {
+            Dir::Any => true,
+            Dir::Value => access.has_value(),
+            Dir::In => matches!(access, AccessKind::EventIn | AccessKind::ExposedField),
+            Dir::Out => matches!(access, AccessKind::EventOut | AccessKind::ExposedField),
+        }
+    }
+}
+
 impl<'a> Resolver<'a, '_> {
+    /// The names of node `id`'s members that fit `dir`, for suggestions in errors (`member` is
+    /// the lookup on the hot path).
+    pub fn member_names(&self, id: NodeId, dir: Dir) -> Vec<String> {
+        let node = &self.scene.nodes[id.index()];
+        let script = nodes::builtin("Script").expect("Script is built in");
+        let members: Vec<(AccessKind, &str)> = match &node.kind {
+            NodeKind::Builtin(iface) => iface.members.iter().map(|m| (m.access, m.name)).collect(),
+            NodeKind::Script(decls) => script
+                .members
+                .iter()
+                .map(|m| (m.access, m.name))
+                .chain(decls.iter().map(|d| (d.access, d.name.as_str())))
+                .collect(),
+            NodeKind::ExternProto(index) => self.scene.extern_protos[*index]
+                .interface
+                .iter()
+                .map(|d| (d.access, d.name.as_str()))
+                .collect(),
+            NodeKind::Unknown { .. } => Vec::new(),
+        };
+        members
+            .into_iter()
+            .filter(|(access, _)| dir.fits(*access))
+            .map(|(_, name)| name.to_string())
+            .collect()
+    }
+
     /// The member `name` of node `id`. For an unknown node type every name is accepted (`None`
     /// type information is returned as `Some` with the name only when checks cannot be made: the
     /// caller treats `NodeKind::Unknown` separately).
@@ -184,10 +223,21 @@ impl<'a> Resolver<'a, '_> {
                     scope.opaque.insert(inner);
                 }
             }
-            None => self.error(
-                scope.at(name.span()),
-                format!("{type_name} has no field `{}`", name.text),
-            ),
+            None => {
+                let names = self.member_names(id, Dir::Value);
+                let hint =
+                    super::suggest::did_you_mean(name.text, names.iter().map(String::as_str));
+                let mut labels = Vec::new();
+                let mut what = type_name.to_string();
+                if let NodeKind::ExternProto(index) = self.scene.nodes[id.index()].kind {
+                    what = format!("EXTERNPROTO `{type_name}`");
+                    if let Some(at) = self.scene.extern_protos[index].location {
+                        labels.push((at, "declared here".to_string()));
+                    }
+                }
+                let message = format!("{what} has no field `{}`{hint}", name.text);
+                self.error_with(scope.at(name.span()), message, labels);
+            }
         }
     }
 

@@ -10,6 +10,7 @@
 //! Errors are collected, not thrown: the walk goes on after an error so that one run reports
 //! every error in the file (a node that fails is left out, a field that fails keeps its default).
 
+mod defs;
 mod extensions;
 mod externproto;
 mod fields;
@@ -17,6 +18,7 @@ mod native;
 mod node;
 mod proto;
 mod route;
+mod suggest;
 
 use crate::error::{Diagnostic, ResolveError, Source};
 use crate::scene::{Location, Node, NodeId, NodeKind, Scene, SourceId};
@@ -49,11 +51,13 @@ pub fn resolve(document: &Document<'_>, options: &Options<'_>) -> Result<Resolve
         reported: HashSet::new(),
         instances: Vec::new(),
         node_budget_reported: false,
+        def_sites: defs::DefSites::default(),
     };
     let mut scope = Scope::file(SourceId(0), Rc::from(options.location));
     let roots = r.statements(&document.statements, &mut scope, true);
     r.scene.roots = roots;
     r.check_cycles();
+    r.label_unbound();
     let Resolver {
         scene,
         diagnostics,
@@ -115,6 +119,12 @@ impl<'a> Types<'a> {
             at = entry.parent.0.as_deref();
         }
         None
+    }
+
+    /// The names visible, newest first (a name shadowed by a newer one comes again).
+    fn names(&self) -> impl Iterator<Item = &'a str> + '_ {
+        std::iter::successors(self.0.as_deref(), |entry| entry.parent.0.as_deref())
+            .map(|entry| entry.name)
     }
 
     fn with(&self, name: &'a str, def: TypeDef<'a>) -> Types<'a> {
@@ -196,16 +206,13 @@ pub(crate) struct Resolver<'a, 'o> {
     /// Every (place, message) reported so far.
     reported: HashSet<(Location, String)>,
     node_budget_reported: bool,
+    /// Where each DEF name was given, for errors about names not in scope.
+    pub def_sites: defs::DefSites<'a>,
 }
 
 impl<'a> Resolver<'a, '_> {
     pub fn error(&mut self, location: Location, message: String) {
-        self.report(Diagnostic {
-            severity: Severity::Error,
-            message,
-            location,
-            labels: Vec::new(),
-        });
+        self.error_with(location, message, Vec::new());
     }
 
     pub fn error_with(
@@ -223,11 +230,20 @@ impl<'a> Resolver<'a, '_> {
     }
 
     pub fn warn(&mut self, location: Location, message: String) {
+        self.warn_with(location, message, Vec::new());
+    }
+
+    pub fn warn_with(
+        &mut self,
+        location: Location,
+        message: String,
+        labels: Vec<(Location, String)>,
+    ) {
         self.report(Diagnostic {
             severity: Severity::Warning,
             message,
             location,
-            labels: Vec::new(),
+            labels,
         });
     }
 
@@ -311,24 +327,25 @@ impl<'a> Resolver<'a, '_> {
         scope: &mut Scope<'a, '_>,
     ) -> Option<NodeId> {
         match statement {
-            NodeStatement::Use { name, .. } => {
-                match scope.defs.get(name.text) {
-                    Some(binding) => Some(binding.node),
-                    None if scope.opaque.contains(name.text) => self.opaque_use(name, scope),
-                    None => {
-                        self.error(
-                        scope.at(name.span()),
-                        format!("USE `{}` names no node: there is no DEF `{}` before it in this scope", name.text, name.text),
+            NodeStatement::Use { name, .. } => match scope.defs.get(name.text) {
+                Some(binding) => Some(binding.node),
+                None if scope.opaque.contains(name.text) => self.opaque_use(name, scope),
+                None => {
+                    let hint = suggest::did_you_mean(name.text, scope.defs.keys().copied());
+                    let message = format!(
+                        "USE `{}` names no node: there is no DEF `{}` before it in this scope{hint}",
+                        name.text, name.text
                     );
-                        None
-                    }
+                    self.unbound(scope.at(name.span()), name.text, message);
+                    None
                 }
-            }
+            },
             NodeStatement::Node(node) => self.node(node, None, scope).map(|b| b.node),
             NodeStatement::Def { name, node, .. } => {
                 let binding = self.node(node, Some(name), scope)?;
                 let id = binding.node;
                 scope.defs.insert(name.text, binding);
+                self.def_sites.record(name.text, scope.at(name.span()));
                 scope.opaque.remove(name.text);
                 Some(id)
             }

@@ -104,7 +104,7 @@ impl<'a> Resolver<'a, '_> {
                     self.connect_is(id, name, is, target, scope)
                 }
                 BodyElement::Declaration(d) if declarations => {
-                    self.script_declaration(id, d, scope)
+                    self.script_declaration(id, node, d, scope)
                 }
                 BodyElement::Declaration(d) => {
                     let type_name = self.scene.nodes[id.index()].type_name.clone();
@@ -124,6 +124,7 @@ impl<'a> Resolver<'a, '_> {
     fn script_declaration(
         &mut self,
         id: crate::NodeId,
+        node: &'a syntax::Node<'a>,
         d: &'a syntax::Declaration<'a>,
         scope: &mut Scope<'a, '_>,
     ) {
@@ -148,15 +149,29 @@ impl<'a> Resolver<'a, '_> {
         if let Some(earlier) = self.member(id, name, super::fields::Dir::Any) {
             // The same declaration twice is redundant (FreeWRL's tests do it); another type or
             // kind under the same name is a contradiction.
+            // The first declaration of the name in this body (none for Script's own `url`,
+            // `directOutput` and `mustEvaluate`).
+            let first = node.body.iter().find_map(|e| match e {
+                BodyElement::Declaration(first) if first.name.text == name => {
+                    Some(first.name.span())
+                }
+                _ => None,
+            });
+            let labels = first
+                .filter(|span| *span != d.name.span())
+                .map(|span| (scope.at(span), "first declared here".to_string()))
+                .into_iter()
+                .collect();
             if earlier.ty == ty && earlier.access == d.access {
-                self.warn(scope.at(d.name.span()), format!("`{name}` is declared twice in this Script node; the first declaration is kept"));
+                self.warn_with(scope.at(d.name.span()), format!("`{name}` is declared twice in this Script node; the first declaration is kept"), labels);
             } else {
-                self.error(
+                self.error_with(
                     scope.at(d.name.span()),
                     format!(
                         "`{name}` is declared twice in this Script node, as {} {} and as {} {ty}",
                         earlier.access, earlier.ty, d.access
                     ),
+                    labels,
                 );
             }
             return;
@@ -201,10 +216,12 @@ impl<'a> Resolver<'a, '_> {
         scope: &mut Scope<'a, '_>,
     ) -> Option<Binding> {
         let at = scope.at(node.type_name.span());
+        let known = crate::nodes::NODES.iter().map(|n| n.name);
+        let hint = super::suggest::did_you_mean(node.type_name(), known.chain(scope.types.names()));
         self.warn(
             at,
             format!(
-                "unknown node type `{}`: neither a VRML97 node nor declared in this file; kept as written",
+                "unknown node type `{}`: neither a VRML97 node nor declared in this file; kept as written{hint}",
                 node.type_name()
             ),
         );

@@ -28,6 +28,8 @@ pub(crate) struct IfaceMember<'a> {
     pub access: AccessKind,
     pub ty: FieldType,
     pub name: &'a str,
+    /// Where its name is declared (in the PROTO's source), for "declared here".
+    pub span: Span,
     /// The default as written (fields and exposedFields).
     pub default: Option<&'a Value<'a>>,
     /// The default typed once at the declaration, for types other than SFNode/MFNode (node
@@ -69,6 +71,8 @@ pub(crate) struct IsEnv<'a> {
 
 /// What ROUTEs to and from an instance need: its interface and IS connections.
 pub(crate) struct InstanceInfo {
+    /// The PROTO's name, for messages.
+    pub proto: String,
     pub interface: Vec<(AccessKind, FieldType, String)>,
     pub connections: HashMap<String, Vec<(NodeId, Name)>>,
 }
@@ -114,19 +118,25 @@ impl<'a> Resolver<'a, '_> {
             });
             if let Some(index) = earlier {
                 let other = &interface[index];
+                let labels = vec![(
+                    scope.at(other.span),
+                    format!("`{}` declared here", other.name),
+                )];
                 if other.ty != ty {
-                    self.error(
+                    self.error_with(
                         scope.at(d.name.span()),
                         format!("`{member}` ({ty}) conflicts with the {} {} `{}` declared before it in PROTO `{name}` (4.7: exposedField zzz is also set_zzz and zzz_changed)", other.access, other.ty, other.name),
+                        labels,
                     );
                     continue;
                 }
-                self.warn(
+                self.warn_with(
                     scope.at(d.name.span()),
                     format!(
                         "`{member}` repeats the {} `{}` declared before it in PROTO `{name}`",
                         other.access, other.name
                     ),
+                    labels,
                 );
                 if other.name == member && other.access == d.access {
                     // The same member declared twice: the later declaration wins.
@@ -151,6 +161,7 @@ impl<'a> Resolver<'a, '_> {
                 access: d.access,
                 ty,
                 name: member,
+                span: d.name.span(),
                 default,
                 typed,
             });
@@ -254,6 +265,7 @@ impl<'a> Resolver<'a, '_> {
         let (roots, connections) = self.expand(proto, values, scope.depth);
         self.instances.pop();
         let info = InstanceInfo {
+            proto: proto.name.to_string(),
             interface: proto
                 .interface
                 .iter()
@@ -408,7 +420,11 @@ impl<'a> Resolver<'a, '_> {
                 "`{}` is an {access} of PROTO `{}`: events have no value in a file",
                 name.text, proto.name
             ),
-            None => format!("PROTO `{}` has no field `{}`", proto.name, name.text),
+            None => {
+                let fitting = proto.members().filter(|(a, _, _)| dir.fits(*a));
+                let hint = super::suggest::did_you_mean(name.text, fitting.map(|(_, _, n)| n));
+                format!("PROTO `{}` has no field `{}`{hint}", proto.name, name.text)
+            }
         };
         let labels = vec![(
             crate::Location {
@@ -456,10 +472,12 @@ impl<'a> Resolver<'a, '_> {
                 },
                 "interface declared here".to_string(),
             )];
+            let hint =
+                super::suggest::did_you_mean(target.text, proto.members().map(|(_, _, n)| n));
             self.error_with(
                 scope.at(target.span()),
                 format!(
-                    "IS `{}`: PROTO `{}` declares no such member",
+                    "IS `{}`: PROTO `{}` declares no such member{hint}",
                     target.text, proto.name
                 ),
                 labels,
@@ -467,25 +485,35 @@ impl<'a> Resolver<'a, '_> {
             return None;
         };
         let m = &proto.interface[index];
+        let declared = crate::Location {
+            source: proto.source,
+            span: m.span,
+        };
+        let labels = vec![(
+            declared,
+            format!("{} {} `{}` declared here", m.access, m.ty, m.name),
+        )];
         if m.ty != ty {
-            self.error(
+            self.error_with(
                 scope.at(target.span()),
                 format!(
                     "IS connects {ty} `{}` to {} `{}`: the types must be the same (4.8.3)",
                     name.text, m.ty, m.name
                 ),
+                labels,
             );
             return None;
         }
         if !legal_is(access, m.access) {
             // Table 4.4 says no; browsers (Castle, white_dune's X3D PROTOs) take the value and
             // drop the events. So does this resolver, with a warning (an error when strict).
-            self.warn(
+            self.warn_with(
                 scope.at(target.span()),
                 format!(
                     "IS cannot connect the {access} `{}` to the interface {} `{}` (Table 4.4): only the value is taken, no events flow",
                     name.text, m.access, m.name
                 ),
+                labels,
             );
             // No target: nothing to connect events to.
             let value = env.values[index]
@@ -531,9 +559,11 @@ impl<'a> Resolver<'a, '_> {
                 );
                 return;
             }
+            let names = self.member_names(id, Dir::Any);
+            let hint = super::suggest::did_you_mean(name.text, names.iter().map(String::as_str));
             self.error(
                 scope.at(name.span()),
-                format!("{type_name} has no member `{}`", name.text),
+                format!("{type_name} has no member `{}`{hint}", name.text),
             );
             return;
         };

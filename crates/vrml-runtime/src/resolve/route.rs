@@ -5,7 +5,7 @@ use super::fields::{Dir, MemberRef, find};
 use super::{Binding, Resolver, Scope};
 use crate::scene::{Name, NodeId, NodeKind, Route};
 use std::borrow::Cow;
-use vrml_parser::{self as syntax, FieldType, Token};
+use vrml_parser::{self as syntax, AccessKind, FieldType, Token};
 
 /// One end of a route, before rewiring.
 struct End {
@@ -35,12 +35,17 @@ impl<'a> Resolver<'a, '_> {
         if let (Some(a), Some(b)) = (from.ty, to.ty)
             && a != b
         {
-            self.error(
+            let labels = vec![(
+                scope.at(r.from_field.span()),
+                format!("the eventOut is {a}"),
+            )];
+            self.error_with(
                 scope.at(r.to_field.span()),
                 format!(
                     "ROUTE from {a} `{}.{}` to {b} `{}.{}`: the types must be the same (4.10.2)",
                     r.from_node.text, r.from_field.text, r.to_node.text, r.to_field.text
                 ),
+                labels,
             );
             return;
         }
@@ -75,13 +80,12 @@ impl<'a> Resolver<'a, '_> {
         scope: &Scope<'a, '_>,
     ) -> Option<End> {
         let Some(binding) = scope.defs.get(node.text).cloned() else {
-            self.error(
-                scope.at(node.span()),
-                format!(
-                    "ROUTE names `{}`, but there is no DEF `{}` before it in this scope",
-                    node.text, node.text
-                ),
+            let hint = super::suggest::did_you_mean(node.text, scope.defs.keys().copied());
+            let message = format!(
+                "ROUTE names `{}`, but there is no DEF `{}` before it in this scope{hint}",
+                node.text, node.text
             );
+            self.unbound(scope.at(node.span()), node.text, message);
             return None;
         };
         let what = if dir == Dir::Out {
@@ -92,14 +96,30 @@ impl<'a> Resolver<'a, '_> {
         let Binding { node: id, instance } = binding;
         if let Some(info) = instance {
             let members = info.interface.iter().map(|(a, t, n)| (*a, *t, n.as_str()));
-            let Some((_, ty, name)) = find(members, field.text, dir) else {
-                self.error(
-                    scope.at(field.span()),
-                    format!(
-                        "expected an {what} of `{}`, found `{}`",
-                        node.text, field.text
+            let Some((_, ty, name)) = find(members.clone(), field.text, dir) else {
+                let message = match find(members.clone(), field.text, Dir::Any) {
+                    Some((access, _, _)) => format!(
+                        "expected an {what} of `{}`, found the {access} `{}` of PROTO `{}`{}",
+                        node.text,
+                        field.text,
+                        info.proto,
+                        if access == AccessKind::Field {
+                            " (a plain field cannot be routed)"
+                        } else {
+                            ""
+                        }
                     ),
-                );
+                    None => {
+                        let fitting = members.filter(|(a, _, _)| dir.fits(*a)).map(|(_, _, n)| n);
+                        let hint = super::suggest::did_you_mean(field.text, fitting);
+                        format!(
+                            "expected an {what} of `{}`, found `{}`{hint}",
+                            node.text, field.text
+                        )
+                    }
+                };
+                let labels = self.def_label(node.text, scope.at(node.span()));
+                self.error_with(scope.at(field.span()), message, labels);
                 return None;
             };
             let targets = info
@@ -134,15 +154,30 @@ impl<'a> Resolver<'a, '_> {
                 let type_name = self.scene.nodes[id.index()].type_name.clone();
                 let message = match self.member(id, field.text, Dir::Any) {
                     Some(m) => format!(
-                        "expected an {what} of `{}`, found the {} `{}` of {type_name} (a plain field cannot be routed)",
-                        node.text, m.access, field.text
+                        "expected an {what} of `{}`, found the {} `{}` of {type_name}{}",
+                        node.text,
+                        m.access,
+                        field.text,
+                        if m.access == AccessKind::Field {
+                            " (a plain field cannot be routed)"
+                        } else {
+                            ""
+                        }
                     ),
-                    None => format!(
-                        "expected an {what} of `{}` ({type_name}), found `{}`",
-                        node.text, field.text
-                    ),
+                    None => {
+                        let names = self.member_names(id, dir);
+                        let hint = super::suggest::did_you_mean(
+                            field.text,
+                            names.iter().map(String::as_str),
+                        );
+                        format!(
+                            "expected an {what} of `{}` ({type_name}), found `{}`{hint}",
+                            node.text, field.text
+                        )
+                    }
                 };
-                self.error(scope.at(field.span()), message);
+                let labels = self.def_label(node.text, scope.at(node.span()));
+                self.error_with(scope.at(field.span()), message, labels);
                 None
             }
         }
