@@ -54,6 +54,16 @@ const NOT_VALID_AFTER_ALL: &[(&str, &str)] = &[
         "X3D field type SFDouble",
     ),
     (
+        "create3000+titania/Library/Tests/Basic/SelfReference.wrl",
+        "NULL in an MFNode list of a Script (inside X3D MetadataSet nodes); a VRML97 list of nodes \
+         holds nodes only",
+    ),
+    (
+        "create3000+titania/Library/Tests/Navigation/LOD.wrl",
+        "routes X3D's SFInt32 `LOD.level_changed` to an SFInt32 eventIn; in VRML97 it names the \
+         MFNode exposedField `level` (the LOD is DEFined in X3D metadata, an unknown node)",
+    ),
+    (
         "create3000+titania/Library/Tests/Scripting/UserDefinedFields.wrl",
         "X3D field types (SFDouble, SFColorRGBA, SFMatrix3d, ...) in a Script",
     ),

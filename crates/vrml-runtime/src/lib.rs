@@ -29,8 +29,9 @@
 //!   nodes in the scene (their natives take over PROTO/EXTERNPROTO declarations of those names,
 //!   keeping the file's defaults, unless [`Options::natives`] is off).
 //! * Nothing the resolver does not understand is dropped silently: unknown node types are kept
-//!   verbatim ([`NodeKind::Unknown`]), browser-extension fields and routes among unknown nodes
-//!   verbatim ([`Scene::extension_fields`], [`Scene::verbatim_routes`]), each with a warning.
+//!   ([`NodeKind::Unknown`]) and so are browser-extension fields ([`Scene::extension_fields`]),
+//!   each with a warning: their values as written, except that nodes in them are resolved
+//!   ([`Kept`]), so DEF and USE across them work and print back.
 //!
 //! # Diagnostics
 //! One pass reports every error, not just the first ([`ResolveError`]); warnings come back with
@@ -69,8 +70,8 @@ pub use load::{FileLoader, LoadError, Loaded, Loader};
 pub use native::wiring::NativeKind;
 pub use resolve::resolve;
 pub use scene::{
-    Declaration, ExternProtoDecl, Field, Location, Name, Node, NodeId, NodeKind, Route, Scene,
-    SourceId,
+    Declaration, ExternProtoDecl, Field, Kept, Location, Name, Node, NodeId, NodeKind, Route,
+    Scene, SourceId,
 };
 pub use splice::{Spliced, splice};
 pub use value::{FieldValue, Image};

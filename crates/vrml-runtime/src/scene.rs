@@ -52,12 +52,9 @@ pub struct Scene {
     /// are [`NodeKind::ExternProto`] nodes.
     pub extern_protos: Vec<ExternProtoDecl>,
     /// Fields VRML97 does not define but browsers do (X3D's `metadata`, Castle Game Engine's
-    /// extensions), given on built-in nodes: kept as written (`name value`) and printed back in
-    /// their node, so nothing is lost. Each one was warned about.
-    pub extension_fields: Vec<(NodeId, String)>,
-    /// ROUTEs naming nodes the resolver cannot see into (DEFs inside unknown node types, which
-    /// are kept verbatim): kept as written, printed after the other routes.
-    pub verbatim_routes: Vec<String>,
+    /// extensions), given on built-in nodes, and printed back in their node, so nothing is lost.
+    /// Each one was warned about.
+    pub extension_fields: Vec<(NodeId, Kept)>,
 }
 
 /// One node of the scene.
@@ -88,11 +85,25 @@ pub enum NodeKind {
     /// An instance of an EXTERNPROTO that could not be loaded (index into
     /// [`Scene::extern_protos`]): it keeps the fields the file gave.
     ExternProto(usize),
-    /// A node type that is neither standard nor declared: kept verbatim and warned about.
+    /// A node type that is neither standard nor declared: kept and warned about. Its fields
+    /// are kept as written, except that node values are resolved (see [`Kept`]).
     Unknown {
-        /// The node as written, from its type name to its closing brace.
-        text: String,
+        /// Its body, in order.
+        body: Vec<Kept>,
     },
+}
+
+/// A field VRML97 does not define (of an unknown node type, or a browser extension of a
+/// standard node), kept so that nothing is lost. A value of nodes is resolved like any node
+/// value, so DEF and USE work across it and the printer names its nodes like any others; any
+/// other value is text as written, since its type is not known.
+#[derive(Clone, Debug)]
+pub enum Kept {
+    /// `name value` as written (or an interface declaration, for an unknown node type).
+    Text(String),
+    /// A field whose value is nodes (SFNode or MFNode), or the value of an interface member
+    /// that an IS in a PROTO body gave it.
+    Field(Field),
 }
 
 /// An interface member declared in a file (Script node, EXTERNPROTO).

@@ -8,7 +8,7 @@
 //! `vrml_parser::write`, without allocating.
 
 use crate::nodes::{self, NodeInterface};
-use crate::scene::{Declaration, Node, NodeId, NodeKind, Scene};
+use crate::scene::{Declaration, Kept, Node, NodeId, NodeKind, Scene};
 use crate::typing::default_value;
 use crate::value::{FieldValue, Image};
 use std::borrow::Cow;
@@ -151,10 +151,6 @@ pub fn write_to(
         out.push_str(&route.to_field);
         out.push('\n');
     }
-    for route in &scene.verbatim_routes {
-        out.push_str(route);
-        out.push('\n');
-    }
     sink.write_all(out.as_bytes())
 }
 
@@ -193,7 +189,7 @@ enum Entry<'a> {
     Declared(&'a Declaration, Cow<'a, FieldValue>),
     /// `name value`.
     Field(&'a str, &'a FieldValue),
-    /// A browser-extension field kept as written (`Scene::extension_fields`).
+    /// A field of unknown type kept as written ([`Kept::Text`]).
     Verbatim(&'a str),
 }
 
@@ -220,7 +216,7 @@ struct Plan<'a> {
     /// Bytes the output is expected to take.
     size: usize,
     /// The browser-extension fields of each node that has some, as written.
-    extras: std::collections::HashMap<NodeId, Vec<&'a str>>,
+    extras: std::collections::HashMap<NodeId, Vec<&'a Kept>>,
     /// For each root (and, last, the hidden nodes' Switch), the unloaded EXTERNPROTOs whose
     /// first instance in print order is in it: each declaration is written just before that
     /// root, so an unknown node of the same name written before it stays unknown.
@@ -239,8 +235,8 @@ impl<'a> Plan<'a> {
             extras: std::collections::HashMap::new(),
             extern_before: Vec::new(),
         };
-        for (id, text) in &scene.extension_fields {
-            plan.extras.entry(*id).or_default().push(text.as_str());
+        for (id, kept) in &scene.extension_fields {
+            plan.extras.entry(*id).or_default().push(kept);
         }
         let valid = |id: NodeId| id.index() < n;
 
@@ -351,12 +347,24 @@ impl<'a> Plan<'a> {
                 .as_deref()
                 .filter(|name| is_id(name))
         };
-        // Words of unknown nodes' texts: generated names avoid them all, and names that such a
+        // Words of texts kept as written: generated names avoid them all, and names that such a
         // text DEFs are taken (a DEF there would rebind the name for the USEs after it).
         let mut words: HashSet<&str> = HashSet::new();
         let mut taken: HashSet<&str> = HashSet::new();
         for &id in order {
-            if let NodeKind::Unknown { text } = &scene.nodes[id.index()].kind {
+            let unknown = match &scene.nodes[id.index()].kind {
+                NodeKind::Unknown { body } => body.as_slice(),
+                _ => &[],
+            };
+            let extras = self.extras.get(&id).map_or(&[][..], Vec::as_slice);
+            let texts = unknown
+                .iter()
+                .chain(extras.iter().copied())
+                .filter_map(|k| match k {
+                    Kept::Text(text) => Some(text.as_str()),
+                    Kept::Field(_) => None,
+                });
+            for text in texts {
                 let mut after_def = false;
                 for word in text
                     .split(|c: char| !is_id_char(c))
@@ -423,7 +431,7 @@ impl<'a> Plan<'a> {
     {
         let mut entries = self.typed_entries(node);
         if let Some(extras) = self.extras.get(&id) {
-            entries.extend(extras.iter().map(|&text| Entry::Verbatim(text)));
+            entries.extend(extras.iter().map(|&kept| kept_entry(kept)));
         }
         entries
     }
@@ -473,19 +481,26 @@ impl<'a> Plan<'a> {
                 .filter(|f| f.given)
                 .map(|f| Entry::Field(&f.name, &f.value))
                 .collect(),
-            NodeKind::Unknown { .. } => Vec::new(),
+            NodeKind::Unknown { body } => body.iter().map(kept_entry).collect(),
         }
+    }
+}
+
+fn kept_entry(kept: &Kept) -> Entry<'_> {
+    match kept {
+        Kept::Text(text) => Entry::Verbatim(text),
+        Kept::Field(field) => Entry::Field(&field.name, &field.value),
     }
 }
 
 /// A rough size of what `node` writes, for reserving the output.
 fn estimate(node: &Node, entries: &[Entry<'_>]) -> usize {
     let mut size = 8 + node.type_name.len();
-    if let NodeKind::Unknown { text } = &node.kind {
-        size += text.len();
-    }
     for e in entries {
         size += 32;
+        if let Entry::Verbatim(text) = e {
+            size += text.len();
+        }
         size += match e.value() {
             // Generous: pages reserved and never written cost nothing, but a guess too small
             // copies the whole output once more.
@@ -645,12 +660,6 @@ impl<'p> Printer<'p, '_> {
             self.out.push_str("DEF ");
             self.out.push_str(name);
             self.out.push(' ');
-        }
-        if let NodeKind::Unknown { text } = &node.kind {
-            // Verbatim: only its first line moves to where the node now starts.
-            self.out.push_str(text);
-            self.mark_written(id);
-            return;
         }
         self.mark_written(id);
         self.out.push_str(&node.type_name);
@@ -1591,42 +1600,47 @@ Shape {
     }
 
     #[test]
-    fn write_unknown_nodes_verbatim_and_their_names_avoided() {
+    fn write_unknown_nodes_fields_as_kept_and_their_names_avoided() {
         let mut s = Scene::default();
-        let text = "Blob {\n      size 1 2   3 # odd spacing kept\n  inner DEF _1 Foo {}\n}";
+        let shared = add(&mut s, "WorldInfo", None, vec![]);
+        let body = vec![
+            Kept::Text("size 1 2   3".into()),
+            Kept::Text("field SFNode inner DEF _1 Foo {}".into()),
+            Kept::Field(Field {
+                name: Cow::Borrowed("info"),
+                value: FieldValue::SFNode(Some(shared)),
+                given: true,
+            }),
+        ];
         let blob = push(
             &mut s,
             Node {
                 type_name: Cow::Borrowed("Blob"),
-                kind: NodeKind::Unknown { text: text.into() },
+                kind: NodeKind::Unknown { body },
                 name: None,
                 fields: vec![],
                 location: None,
             },
         );
-        let shared = add(&mut s, "WorldInfo", None, vec![]);
-        let group = add(
-            &mut s,
-            "Group",
-            None,
-            vec![("children", children(&[blob, shared]))],
-        );
+        let group = add(&mut s, "Group", None, vec![("children", children(&[blob]))]);
         s.roots.extend([group, shared, blob]);
-        let out = written(&s);
+        // `_1` is DEFined by the kept text: the generated names skip it. The node in the kept
+        // field is named and written like any other, its first occurrence a DEF.
         assert_eq!(
-            out,
-            format!(
-                "#VRML V2.0 utf8
-Group {{
+            written(&s),
+            "#VRML V2.0 utf8
+Group {
   children [
-    DEF _2 {text}
-    DEF _3 WorldInfo {{}}
+    DEF _2 Blob {
+      size 1 2   3
+      field SFNode inner DEF _1 Foo {}
+      info DEF _3 WorldInfo {}
+    }
   ]
-}}
+}
 USE _3
 USE _2
 "
-            )
         );
     }
 

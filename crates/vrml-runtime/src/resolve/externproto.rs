@@ -10,7 +10,7 @@ use crate::native::wiring::{NativeKind, native_urn};
 use crate::scene::{Declaration, ExternProtoDecl, Node, NodeKind, SourceId};
 use std::borrow::Cow;
 use std::cell::RefCell;
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 use std::rc::Rc;
 use vrml_parser::{self as syntax, AccessKind, FieldType, Span, Statement, Token, Value};
 
@@ -257,7 +257,6 @@ impl<'a> Resolver<'a, '_> {
             location: Rc::from(loaded.location.as_str()),
             types: Default::default(),
             defs: HashMap::new(),
-            opaque: HashSet::new(),
             is: None,
             depth: 0,
             extern_depth,

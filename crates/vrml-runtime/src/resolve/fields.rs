@@ -214,14 +214,8 @@ impl<'a> Resolver<'a, '_> {
                     scope.at(name.span()),
                     format!("`{}` is not a VRML97 field of {type_name} but a browser extension (X3D, Castle); kept as written", name.text),
                 );
-                self.scene
-                    .extension_fields
-                    .push((id, format!("{}{value}", name.text)));
-                // DEFs inside the kept text stay there: USEs and ROUTEs of them are kept as written.
-                for inner in super::node::value_defs(value) {
-                    scope.defs.remove(inner);
-                    scope.opaque.insert(inner);
-                }
+                let kept = self.kept(name, value, scope);
+                self.scene.extension_fields.push((id, kept));
             }
             None => {
                 let names = self.member_names(id, Dir::Value);

@@ -14,6 +14,7 @@ mod defs;
 mod extensions;
 mod externproto;
 mod fields;
+mod kept;
 mod native;
 mod node;
 mod proto;
@@ -144,9 +145,6 @@ pub(crate) struct Scope<'a, 'e> {
     pub location: Rc<str>,
     pub types: Types<'a>,
     pub defs: HashMap<&'a str, Binding>,
-    /// Names DEFined inside nodes of unknown types, which are kept verbatim: a USE of one is
-    /// kept verbatim too, and so is a ROUTE naming one.
-    pub opaque: HashSet<&'a str>,
     /// Inside a PROTO body: the instance's interface, for IS.
     pub is: Option<&'e mut IsEnv<'a>>,
     /// How many PROTO instances enclose this scope.
@@ -162,7 +160,6 @@ impl<'a, 'e> Scope<'a, 'e> {
             location,
             types: Types::default(),
             defs: HashMap::new(),
-            opaque: HashSet::new(),
             is: None,
             depth: 0,
             extern_depth: 0,
@@ -329,7 +326,6 @@ impl<'a> Resolver<'a, '_> {
         match statement {
             NodeStatement::Use { name, .. } => match scope.defs.get(name.text) {
                 Some(binding) => Some(binding.node),
-                None if scope.opaque.contains(name.text) => self.opaque_use(name, scope),
                 None => {
                     let hint = suggest::did_you_mean(name.text, scope.defs.keys().copied());
                     let message = format!(
@@ -346,30 +342,9 @@ impl<'a> Resolver<'a, '_> {
                 let id = binding.node;
                 scope.defs.insert(name.text, binding);
                 self.def_sites.record(name.text, scope.at(name.span()));
-                scope.opaque.remove(name.text);
                 Some(id)
             }
         }
-    }
-
-    /// `USE name` of a node inside an unknown node type: kept as written, so it still refers
-    /// to that node in the output (whose verbatim text keeps the DEF).
-    fn opaque_use(
-        &mut self,
-        name: &vrml_parser::Token<'a>,
-        scope: &Scope<'a, '_>,
-    ) -> Option<NodeId> {
-        let at = scope.at(name.span());
-        let node = Node {
-            type_name: std::borrow::Cow::Borrowed("USE"),
-            kind: NodeKind::Unknown {
-                text: format!("USE {}", name.text),
-            },
-            name: None,
-            fields: Vec::new(),
-            location: Some(at),
-        };
-        self.add(node, at)
     }
 
     /// The transformation hierarchy must be acyclic (4.4.2): a node may not be its own
@@ -384,13 +359,29 @@ impl<'a> Resolver<'a, '_> {
             Done,
         }
         let nodes = &self.scene.nodes;
+        // Kept fields (of unknown node types, browser extensions) hold nodes too.
+        let mut kept: HashMap<NodeId, Vec<&crate::scene::Field>> = HashMap::new();
+        for (id, k) in &self.scene.extension_fields {
+            if let crate::scene::Kept::Field(f) = k {
+                kept.entry(*id).or_default().push(f);
+            }
+        }
         let children = |id: NodeId| -> Vec<NodeId> {
             let node = &nodes[id.index()];
-            if matches!(node.kind, NodeKind::Script(_)) {
-                return Vec::new();
-            }
+            let unknown = match &node.kind {
+                NodeKind::Script(_) => return Vec::new(),
+                NodeKind::Unknown { body } => body.as_slice(),
+                _ => &[],
+            };
+            let unknown = unknown.iter().filter_map(|k| match k {
+                crate::scene::Kept::Field(f) => Some(f),
+                crate::scene::Kept::Text(_) => None,
+            });
+            let extension = kept.get(&id).into_iter().flatten().copied();
             node.fields
                 .iter()
+                .chain(unknown)
+                .chain(extension)
                 .flat_map(|f| f.value.nodes().iter().copied())
                 .filter(|c| c.index() < nodes.len())
                 .collect()

@@ -207,47 +207,6 @@ impl<'a> Resolver<'a, '_> {
             DeclarationInit::None => {}
         }
     }
-
-    /// A node type that is neither built-in nor declared: kept as written, with a warning.
-    fn unknown(
-        &mut self,
-        node: &'a syntax::Node<'a>,
-        def: Option<&Token<'a>>,
-        scope: &mut Scope<'a, '_>,
-    ) -> Option<Binding> {
-        let at = scope.at(node.type_name.span());
-        let known = crate::nodes::NODES.iter().map(|n| n.name);
-        let hint = super::suggest::did_you_mean(node.type_name(), known.chain(scope.types.names()));
-        self.warn(
-            at,
-            format!(
-                "unknown node type `{}`: neither a VRML97 node nor declared in this file; kept as written{hint}",
-                node.type_name()
-            ),
-        );
-        let full = node.to_string();
-        let text = full[node.type_name.pre.len()..].to_string();
-        // The DEFs inside stay inside the verbatim text; later USEs and ROUTEs of them are kept
-        // verbatim too.
-        for inner in inner_defs(node) {
-            scope.defs.remove(inner);
-            scope.opaque.insert(inner);
-        }
-        let id = self.add(
-            Node {
-                type_name: Cow::Owned(node.type_name().to_string()),
-                kind: NodeKind::Unknown { text },
-                name: def.map(|d| d.text.to_string()),
-                fields: Vec::new(),
-                location: Some(at),
-            },
-            at,
-        )?;
-        Some(Binding {
-            node: id,
-            instance: None,
-        })
-    }
 }
 
 /// The fields of a built-in node with their defaults (4.8: a field not given has its default).
@@ -264,48 +223,4 @@ pub(crate) fn builtin_fields(iface: &'static NodeInterface) -> Vec<Field> {
             given: false,
         })
         .collect()
-}
-
-/// The names DEFined anywhere inside a value.
-pub(crate) fn value_defs<'a>(v: &'a syntax::Value<'a>) -> Vec<&'a str> {
-    let mut out = Vec::new();
-    value(v, &mut out);
-    out
-}
-
-/// The names DEFined anywhere inside a node's fields.
-fn inner_defs<'a>(node: &'a syntax::Node<'a>) -> Vec<&'a str> {
-    let mut out = Vec::new();
-    body(node, &mut out);
-    out
-}
-
-/// Adds the DEF names inside `v` to `out`.
-fn value<'a>(v: &'a syntax::Value<'a>, out: &mut Vec<&'a str>) {
-    match v {
-        syntax::Value::Node(statement) => statement_defs(statement, out),
-        syntax::Value::List(list) => list.items.iter().for_each(|item| value(item, out)),
-        _ => {}
-    }
-}
-fn statement_defs<'a>(statement: &'a syntax::NodeStatement<'a>, out: &mut Vec<&'a str>) {
-    if let syntax::NodeStatement::Def { name, .. } = statement {
-        out.push(name.text);
-    }
-    if let Some(node) = statement.node() {
-        body(node, out);
-    }
-}
-fn body<'a>(node: &'a syntax::Node<'a>, out: &mut Vec<&'a str>) {
-    for element in &node.body {
-        match element {
-            BodyElement::Field { value: v, .. } => value(v, out),
-            BodyElement::Declaration(d) => {
-                if let DeclarationInit::Value(v) = &d.init {
-                    value(v, out);
-                }
-            }
-            _ => {}
-        }
-    }
 }

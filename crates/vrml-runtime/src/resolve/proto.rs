@@ -12,7 +12,7 @@ use super::{Binding, Resolver, Scope, Types};
 use crate::native::wiring::NativeKind;
 use crate::scene::{Name, NodeId, SourceId};
 use crate::value::FieldValue;
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 use std::rc::Rc;
 use vrml_parser::{self as syntax, AccessKind, BodyElement, FieldType, Span, Token, Value};
 
@@ -328,7 +328,6 @@ impl<'a> Resolver<'a, '_> {
                         location: proto.location.clone(),
                         types: proto.types.clone(),
                         defs: proto.defs.clone(),
-                        opaque: HashSet::new(),
                         is: None,
                         depth: depth + 1,
                         extern_depth: proto.extern_depth,
@@ -361,7 +360,6 @@ impl<'a> Resolver<'a, '_> {
                 location: proto.location.clone(),
                 types: proto.types.clone(),
                 defs: HashMap::new(),
-                opaque: HashSet::new(),
                 is: Some(&mut env),
                 depth: depth + 1,
                 extern_depth: proto.extern_depth,
@@ -388,7 +386,6 @@ impl<'a> Resolver<'a, '_> {
             scene.hidden.len(),
             scene.routes.len(),
             scene.extension_fields.len(),
-            scene.verbatim_routes.len(),
         );
         self.checking += 1;
         let values = self.fill_defaults(proto, vec![None; proto.interface.len()], depth);
@@ -399,9 +396,8 @@ impl<'a> Resolver<'a, '_> {
         for route in self.scene.routes.drain(mark.2..) {
             self.route_set.remove(&route);
         }
-        // Everything the check made goes, the kept-verbatim parts too.
+        // Everything the check made goes, the kept extension fields too.
         self.scene.extension_fields.truncate(mark.3);
-        self.scene.verbatim_routes.truncate(mark.4);
     }
 
     /// The interface member of `proto` named by `name`, or an error.
@@ -536,12 +532,6 @@ impl<'a> Resolver<'a, '_> {
         target: &Token<'a>,
         scope: &mut Scope<'a, '_>,
     ) {
-        if matches!(
-            self.scene.nodes[id.index()].kind,
-            crate::NodeKind::Unknown { .. }
-        ) {
-            return;
-        }
         // The body side may be written `translation`, `set_translation` or
         // `translation_changed` (4.8.3).
         let member = self

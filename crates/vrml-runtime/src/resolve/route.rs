@@ -18,15 +18,6 @@ struct End {
 impl<'a> Resolver<'a, '_> {
     /// `ROUTE a.out TO b.in`, in the scope it is written in (names defined before it).
     pub fn route(&mut self, r: &'a syntax::Route<'a>, scope: &mut Scope<'a, '_>) {
-        if scope.opaque.contains(r.from_node.text) || scope.opaque.contains(r.to_node.text) {
-            // It names a node inside an unknown node type, kept verbatim: so is the ROUTE.
-            let text = format!(
-                "ROUTE {}.{} TO {}.{}",
-                r.from_node.text, r.from_field.text, r.to_node.text, r.to_field.text
-            );
-            self.scene.verbatim_routes.push(text);
-            return;
-        }
         let from = self.end(&r.from_node, &r.from_field, Dir::Out, scope);
         let to = self.end(&r.to_node, &r.to_field, Dir::In, scope);
         let (Some(from), Some(to)) = (from, to) else {

@@ -1,0 +1,160 @@
+//! What VRML97 does not define but a file gives: node types nobody declared, browser-extension
+//! fields. They are kept, with a warning, so that nothing is lost.
+//!
+//! A field of unknown type is kept as written, except for its nodes: `geometry DEF G Foo {}`
+//! or `children [ ... ]` are resolved like any node value. Their DEF names are then in scope
+//! for the rest of the file, a USE inside refers to the node outside, and the printer names
+//! and orders them like all others; text alone could not do that (a USE printed before the
+//! text that DEFs its name, or the text left out with the value that held it, would break the
+//! output). A ROUTE or PROTO in an unknown node's body is a statement of the scope as anywhere.
+
+use super::{Binding, Resolver, Scope};
+use crate::scene::{Field, Kept, Node, NodeKind};
+use crate::value::FieldValue;
+use std::borrow::Cow;
+use vrml_parser::{self as syntax, BodyElement, Token, Value};
+
+impl<'a> Resolver<'a, '_> {
+    /// A node type that is neither built-in nor declared: kept, with a warning.
+    pub fn unknown(
+        &mut self,
+        node: &'a syntax::Node<'a>,
+        def: Option<&Token<'a>>,
+        scope: &mut Scope<'a, '_>,
+    ) -> Option<Binding> {
+        let at = scope.at(node.type_name.span());
+        let known = crate::nodes::NODES.iter().map(|n| n.name);
+        let hint = super::suggest::did_you_mean(node.type_name(), known.chain(scope.types.names()));
+        self.warn(
+            at,
+            format!(
+                "unknown node type `{}`: neither a VRML97 node nor declared in this file; kept as written{hint}",
+                node.type_name()
+            ),
+        );
+        let id = self.add(
+            Node {
+                type_name: Cow::Owned(node.type_name().to_string()),
+                kind: NodeKind::Unknown { body: Vec::new() },
+                name: def.map(|d| d.text.to_string()),
+                fields: Vec::new(),
+                location: Some(at),
+            },
+            at,
+        )?;
+        let mut body = Vec::with_capacity(node.body.len());
+        for element in &node.body {
+            match element {
+                BodyElement::Field { name, value } => body.push(self.kept(name, value, scope)),
+                BodyElement::Is { name, is, target } => {
+                    body.extend(self.kept_is(name, is, target, scope));
+                }
+                // Without a type, a declaration is text (nodes in its value stay text too).
+                BodyElement::Declaration(d) => {
+                    body.push(Kept::Text(d.to_string().trim_start().to_string()));
+                }
+                BodyElement::Route(r) => self.route(r, scope),
+                BodyElement::Proto(p) => self.define_proto(p, scope),
+                BodyElement::ExternProto(e) => self.define_externproto(e, scope),
+            }
+        }
+        self.scene.nodes[id.index()].kind = NodeKind::Unknown { body };
+        Some(Binding {
+            node: id,
+            instance: None,
+        })
+    }
+
+    /// `name value` of unknown type: its nodes resolved, or else its text.
+    pub fn kept(
+        &mut self,
+        name: &Token<'a>,
+        value: &'a Value<'a>,
+        scope: &mut Scope<'a, '_>,
+    ) -> Kept {
+        let value = match value {
+            Value::Node(statement) => FieldValue::SFNode(self.node_statement(statement, scope)),
+            Value::List(list) if list.items.iter().any(|v| matches!(v, Value::Node(_))) => {
+                let mut nodes = Vec::with_capacity(list.items.len());
+                for item in &list.items {
+                    match item {
+                        Value::Node(statement) => {
+                            nodes.extend(self.node_statement(statement, scope))
+                        }
+                        other => self.warn(
+                            scope.at(other.first().span()),
+                            format!(
+                                "a list of nodes cannot hold {}: left out of `{}`",
+                                describe(other),
+                                name.text
+                            ),
+                        ),
+                    }
+                }
+                FieldValue::MFNode(nodes)
+            }
+            _ => return Kept::Text(format!("{}{value}", name.text)),
+        };
+        Kept::Field(Field {
+            name: Cow::Owned(name.text.to_string()),
+            value,
+            given: true,
+        })
+    }
+
+    /// `name IS target` in a kept node inside a PROTO body: the instance's value of `target`,
+    /// when it has one. The events cannot be connected (the member's type is not known).
+    fn kept_is(
+        &mut self,
+        name: &Token<'a>,
+        is: &Token<'a>,
+        target: &Token<'a>,
+        scope: &mut Scope<'a, '_>,
+    ) -> Option<Kept> {
+        let Some(env) = scope.is.as_deref() else {
+            self.error(
+                scope.at(is.span()),
+                "IS is allowed only inside a PROTO body (4.8.3)".into(),
+            );
+            return None;
+        };
+        let Some(index) = env
+            .proto
+            .interface
+            .iter()
+            .position(|m| m.name == target.text)
+        else {
+            let message = format!(
+                "IS `{}`: PROTO `{}` declares no such member",
+                target.text, env.proto.name
+            );
+            self.error(scope.at(target.span()), message);
+            return None;
+        };
+        let Some(value) = env.values[index].clone() else {
+            let message = format!(
+                "`{} IS {}`: an event of a node of unknown type cannot be connected; left out",
+                name.text, target.text
+            );
+            self.warn(scope.at(name.span()), message);
+            return None;
+        };
+        Some(Kept::Field(Field {
+            name: Cow::Owned(name.text.to_string()),
+            value,
+            given: true,
+        }))
+    }
+}
+
+/// What a value that is not a node is, for messages.
+fn describe(value: &Value<'_>) -> &'static str {
+    match value {
+        Value::Numbers(_) => "numbers",
+        Value::String(_) => "a string",
+        Value::Bool(_) => "TRUE or FALSE",
+        Value::Null(_) => "NULL",
+        Value::List(_) => "a list",
+        Value::Word(_) | Value::Node(_) => "a word",
+    }
+}
