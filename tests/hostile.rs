@@ -115,17 +115,46 @@ fn expansion_bombs_stop_at_the_limits() {
         ..Options::default()
     };
     let e = vrml_runtime::resolve(&document, &options).unwrap_err();
+    // Refused before it is built: each PROTO knows how many nodes an instance makes at least.
     assert!(
-        start.elapsed() < Duration::from_secs(10),
+        start.elapsed() < Duration::from_secs(1),
         "the bomb took {:?}",
         start.elapsed()
     );
+    assert_eq!(e.errors.len(), 1, "{e}");
     assert!(
-        e.errors
-            .iter()
-            .any(|d| d.message.contains("Options::max_nodes")),
+        e.errors[0].message.contains("Options::max_nodes")
+            && e.errors[0]
+                .message
+                .contains("an instance of PROTO `P5` makes at least 111111 nodes"),
         "{e}"
     );
+    assert!(e.warnings.is_empty(), "{:?}", e.warnings);
+}
+
+/// The least counts only ever refuse what would not fit: a scene of exactly `max_nodes` nodes
+/// is accepted, one more is not.
+#[test]
+fn the_node_budget_is_exact_at_its_edge() {
+    let text = format!(
+        "{H}PROTO P0 [ field SFNode extra Group {{}} ] {{ Group {{}} }}
+PROTO P1 [] {{ Group {{ children [ {} ] }} }}
+PROTO P2 [] {{ Group {{ children [ {} ] }} }}
+P2 {{}}
+",
+        "P0 {} ".repeat(10),
+        "P1 {} ".repeat(10)
+    );
+    let document = vrml_parser::parse(&text).unwrap();
+    // 111 nodes in the scene, and each P0 resolves its default `extra` too: 100 more.
+    let with = |max_nodes| Options {
+        max_nodes,
+        ..Options::default()
+    };
+    let resolved = vrml_runtime::resolve(&document, &with(211)).unwrap();
+    assert_eq!(resolved.scene.nodes.len(), 211);
+    let e = vrml_runtime::resolve(&document, &with(210)).unwrap_err();
+    assert!(e.to_string().contains("Options::max_nodes"), "{e}");
 }
 
 #[test]

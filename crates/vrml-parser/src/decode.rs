@@ -21,6 +21,7 @@ pub fn decode<'b>(bytes: &'b [u8], options: &Options) -> Result<Cow<'b, str>, Pa
         return Err(too_large(
             bytes.len() as u64,
             options.max_input_bytes,
+            "the input",
             "Options::max_input_bytes",
         ));
     }
@@ -70,8 +71,14 @@ pub fn is_gzip(bytes: &[u8]) -> bool {
     bytes.starts_with(&[0x1f, 0x8b])
 }
 
-fn too_large(size: u64, limit: u64, what: &'static str) -> ParseError {
-    ParseError::new(ErrorKind::TooLarge { size, limit, what }, Span::default())
+fn too_large(size: u64, limit: u64, what: &'static str, option: &'static str) -> ParseError {
+    let kind = ErrorKind::TooLarge {
+        size,
+        limit,
+        what,
+        option,
+    };
+    ParseError::new(kind, Span::default())
 }
 
 fn inflate(bytes: &[u8], limit: u64) -> Result<Vec<u8>, ParseError> {
@@ -85,7 +92,8 @@ fn inflate(bytes: &[u8], limit: u64) -> Result<Vec<u8>, ParseError> {
         return Err(too_large(
             out.len() as u64,
             limit,
-            "Options::max_decompressed_bytes and max_inflation",
+            "the gzip data inflated",
+            "Options::max_decompressed_bytes, and max_inflation times the compressed size",
         ));
     }
     Ok(out)

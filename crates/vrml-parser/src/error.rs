@@ -33,15 +33,17 @@ pub enum ErrorKind {
     /// Nodes or values nested deeper than [`crate::Options::max_depth`].
     #[error("nesting deeper than {0} levels (Options::max_depth)")]
     TooDeep(usize),
-    /// The input (or its decompressed form) is larger than the limit.
-    #[error("input of {size} bytes is larger than the limit of {limit} bytes ({what})")]
+    /// The input, its decompressed form, a name or a string is larger than its limit.
+    #[error("{what} is larger than the limit of {limit} bytes ({option})")]
     TooLarge {
-        /// How many bytes there were (at least).
+        /// How many bytes there were (at least: inflating stops just past the limit).
         size: u64,
         /// The limit.
         limit: u64,
-        /// Which option sets the limit.
+        /// What is too large ("the input", "a name").
         what: &'static str,
+        /// Which option sets the limit.
+        option: &'static str,
     },
     /// The bytes are not UTF-8. VRML97's classic encoding is UTF-8 (4.2.2).
     #[error(

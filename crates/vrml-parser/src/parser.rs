@@ -200,7 +200,8 @@ impl<'s, 'o> Parser<'s, 'o> {
             let kind = ErrorKind::TooLarge {
                 size: token.text.len() as u64,
                 limit,
-                what: "Options::max_name_bytes, for a name",
+                what: "a name",
+                option: "Options::max_name_bytes",
             };
             return Err(ParseError::new(
                 kind,
@@ -218,7 +219,8 @@ impl<'s, 'o> Parser<'s, 'o> {
             let kind = ErrorKind::TooLarge {
                 size: token.text.len() as u64,
                 limit,
-                what: "Options::max_string_bytes, for a string",
+                what: "a string",
+                option: "Options::max_string_bytes",
             };
             return Err(ParseError::new(
                 kind,

@@ -33,13 +33,115 @@ fn cases() -> Vec<(&'static str, Vec<u8>)> {
     }
     bomb.push_str("P9 {}\n");
     cases.push(("proto bomb", bomb.into_bytes()));
+    cases.push(("gzip of 1e8 numbers", gzip_bomb()));
+    // Two files whose PROTOs instantiate each other through EXTERNPROTO (the second one is
+    // written by `side_files`).
+    cases.push((
+        "externproto cycle",
+        format!("{H}EXTERNPROTO B [] \"cycle-b.wrl#B\"\nPROTO A [] {{ Group {{ children B {{}} }} }}\nA {{}}\n").into_bytes(),
+    ));
+    cases.push((
+        "externproto self",
+        format!("{H}EXTERNPROTO S [] \"externproto-self.wrl#S\"\nS {{}}\n").into_bytes(),
+    ));
     cases
+}
+
+/// What each case ends with: its exit code and a phrase of its first diagnostic (the documented
+/// result: a clear error, or for EXTERNPROTOs that cannot be loaded, a warning).
+const EXPECTED: &[(&str, i32, &str)] = &[
+    ("brackets", 1, "expected a value or `]`, found `[`"),
+    (
+        "nodes",
+        1,
+        "nesting deeper than 512 levels (Options::max_depth)",
+    ),
+    (
+        "sfnodes",
+        1,
+        "nesting deeper than 512 levels (Options::max_depth)",
+    ),
+    (
+        "protos",
+        1,
+        "nesting deeper than 512 levels (Options::max_depth)",
+    ),
+    (
+        "long name",
+        1,
+        "a name is larger than the limit of 4096 bytes (Options::max_name_bytes)",
+    ),
+    ("1e400", 1, "number `1e400` is out of range for SFVec3f"),
+    ("hex", 1, "is out of range for SFInt32"),
+    ("use cycle", 1, "the Group `A` contains itself"),
+    ("invalid utf8", 1, "invalid UTF-8 at line 2"),
+    ("nul", 1, "found control character U+0000"),
+    (
+        "externproto escape",
+        0,
+        "`../../../../etc/passwd`: leaves the allowed tree",
+    ),
+    ("empty", 1, "missing header"),
+    ("header only", 0, ""),
+    (
+        "proto bomb",
+        1,
+        "an instance of PROTO `P7` makes at least 11111111 nodes",
+    ),
+    (
+        "gzip of 1e8 numbers",
+        1,
+        "the gzip data inflated is larger than the limit of 67108864 bytes",
+    ),
+    (
+        "externproto cycle",
+        1,
+        "EXTERNPROTO `B` leads back to itself",
+    ),
+    (
+        "externproto self",
+        1,
+        "EXTERNPROTO `S` leads back to itself",
+    ),
+];
+
+/// Files the cases refer to, beside them.
+fn side_files() -> Vec<(&'static str, String)> {
+    vec![(
+        "cycle-b.wrl",
+        format!(
+            "{H}EXTERNPROTO A [] \"externproto-cycle.wrl#A\"\nPROTO B [] {{ Group {{ children A {{}} }} }}\n"
+        ),
+    )]
+}
+
+/// 10^8 numbers in an MFFloat, as about 200 kB of gzip: one member holding the start of the
+/// file, a hundred identical members of a million numbers each (gzip allows members back to
+/// back), and one with the end. Built from members so the test does not compress 200 MB.
+fn gzip_bomb() -> Vec<u8> {
+    use std::io::Write;
+    let member = |data: &[u8]| {
+        let mut z = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+        z.write_all(data).unwrap();
+        z.finish().unwrap()
+    };
+    let mut out = member(format!("{H}ScalarInterpolator {{ key [").as_bytes());
+    let million = member(&b"0 ".repeat(1_000_000));
+    for _ in 0..100 {
+        out.extend_from_slice(&million);
+    }
+    out.extend(member(b"] }\n"));
+    assert!(out.len() < 400_000, "{} bytes", out.len());
+    out
 }
 
 #[test]
 fn wrl_check_ends_cleanly_on_every_hostile_case() {
     let dir = std::env::temp_dir().join(format!("wrl-hostile-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
+    for (name, text) in side_files() {
+        std::fs::write(dir.join(name), text).unwrap();
+    }
     for (name, bytes) in cases() {
         let path = dir.join(format!("{}.wrl", name.replace(' ', "-")));
         std::fs::write(&path, &bytes).unwrap();
@@ -56,6 +158,13 @@ fn wrl_check_ends_cleanly_on_every_hostile_case() {
             out.status
         );
         assert!(!stderr.contains("panicked"), "{name}: {stderr}");
+        let &(_, code, phrase) = EXPECTED
+            .iter()
+            .find(|(n, _, _)| *n == name)
+            .unwrap_or_else(|| panic!("{name}: no expected result"));
+        let first = stderr.lines().next().unwrap_or("");
+        assert_eq!(out.status.code(), Some(code), "{name}: {stderr}");
+        assert!(first.contains(phrase), "{name}: {first}");
         // Generous for debug builds on a busy machine; release takes a fraction of it.
         assert!(
             start.elapsed() < Duration::from_secs(60),

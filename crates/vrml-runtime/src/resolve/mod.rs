@@ -10,6 +10,7 @@
 //! Errors are collected, not thrown: the walk goes on after an error so that one run reports
 //! every error in the file (a node that fails is left out, a field that fails keeps its default).
 
+mod budget;
 mod defs;
 mod extensions;
 mod externproto;
@@ -22,7 +23,7 @@ mod route;
 mod suggest;
 
 use crate::error::{Diagnostic, ResolveError, Source};
-use crate::scene::{Location, Node, NodeId, NodeKind, Scene, SourceId};
+use crate::scene::{Location, NodeId, NodeKind, Scene, SourceId};
 use crate::{Options, Resolved};
 pub(crate) use externproto::urls;
 use proto::{InstanceInfo, IsEnv, TypeDef};
@@ -202,7 +203,7 @@ pub(crate) struct Resolver<'a, 'o> {
     pub instances: Vec<Location>,
     /// Every (place, message) reported so far.
     reported: HashSet<(Location, String)>,
-    node_budget_reported: bool,
+    pub node_budget_reported: bool,
     /// Where each DEF name was given, for errors about names not in scope.
     pub def_sites: defs::DefSites<'a>,
 }
@@ -258,29 +259,6 @@ impl<'a> Resolver<'a, '_> {
             }
             self.diagnostics.push(diagnostic);
         }
-    }
-
-    /// Add a node to the arena, within `Options::max_nodes` (an expansion bomb stops here).
-    pub fn add(&mut self, node: Node, at: Location) -> Option<NodeId> {
-        if self.scene.nodes.len() >= self.options.max_nodes {
-            if !self.node_budget_reported {
-                self.node_budget_reported = true;
-                let message = format!(
-                    "the scene has more than {} nodes (Options::max_nodes): an expansion bomb? Stopped here",
-                    self.options.max_nodes
-                );
-                self.error(at, message);
-            }
-            return None;
-        }
-        let id = NodeId(self.scene.nodes.len() as u32);
-        self.scene.nodes.push(node);
-        Some(id)
-    }
-
-    /// Whether the node budget is spent (then the walk stops early).
-    pub fn exhausted(&self) -> bool {
-        self.node_budget_reported
     }
 
     /// Resolve statements in order; returns the nodes they make (the roots of this scope).

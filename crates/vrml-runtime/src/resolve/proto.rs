@@ -52,6 +52,8 @@ pub(crate) struct ProtoDef<'a> {
     pub native: Option<NativeKind>,
     /// The DEF names visible where the PROTO was defined (for USE in node defaults).
     pub defs: HashMap<&'a str, Binding>,
+    /// How many nodes an instance makes at least (see `budget`).
+    pub least_nodes: u64,
 }
 
 impl ProtoDef<'_> {
@@ -178,6 +180,11 @@ impl<'a> Resolver<'a, '_> {
             extern_depth: scope.extern_depth,
             native,
             defs: scope.defs.clone(),
+            // A native makes its own few nodes, whatever the body says.
+            least_nodes: match native {
+                Some(_) => 1,
+                None => super::budget::least_nodes(&p.body, &scope.types),
+            },
         };
         let def = Rc::new(def);
         scope.types = scope.types.with(name, TypeDef::Proto(def.clone()));
@@ -206,6 +213,10 @@ impl<'a> Resolver<'a, '_> {
                     self.options.max_proto_depth
                 ),
             );
+            return None;
+        }
+        let what = format!("an instance of PROTO `{}`", proto.name);
+        if !self.fits(proto.least_nodes, at, &what) {
             return None;
         }
         let address = Rc::as_ptr(proto) as usize;
@@ -287,6 +298,10 @@ impl<'a> Resolver<'a, '_> {
             }
         }
         let Some((&first, rest)) = roots.split_first() else {
+            if self.exhausted() {
+                // Cut short by the node budget, which was reported.
+                return None;
+            }
             self.warn(
                 at,
                 format!(
@@ -378,6 +393,14 @@ impl<'a> Resolver<'a, '_> {
     /// with the default values and throw the nodes away, keeping the diagnostics.
     fn check_proto(&mut self, proto: &Rc<ProtoDef<'a>>, depth: usize) {
         if depth >= self.options.max_proto_depth {
+            return;
+        }
+        let at = crate::Location {
+            source: proto.source,
+            span: proto.name_span,
+        };
+        let what = format!("an instance of PROTO `{}`", proto.name);
+        if !self.fits(proto.least_nodes, at, &what) {
             return;
         }
         let scene = &self.scene;
