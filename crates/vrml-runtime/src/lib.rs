@@ -90,8 +90,9 @@ pub struct Options<'a> {
     /// The resolved document's own location, as the loader understands it: the base of its
     /// relative EXTERNPROTO URLs (for [`FileLoader`], a file path).
     pub location: &'a str,
-    /// Most nodes a resolved scene may have, expansion included (default 2 million: real scenes
-    /// stay far below; an expansion bomb stops there).
+    /// Most nodes a resolved scene may have, expansion included (default 1 million, about
+    /// 450 MB of nodes: real scenes stay far below, their bulk is in arrays; an expansion bomb
+    /// stops there, and before it is built when a PROTO's least size shows it cannot fit).
     pub max_nodes: usize,
     /// Deepest nesting of PROTO instances inside PROTO bodies (default 64).
     pub max_proto_depth: usize,
@@ -108,7 +109,7 @@ impl Default for Options<'_> {
             natives: true,
             loader: None,
             location: "",
-            max_nodes: 2_000_000,
+            max_nodes: 1_000_000,
             max_proto_depth: 64,
             max_externproto_depth: 16,
             max_points: native::DEFAULT_MAX_POINTS,

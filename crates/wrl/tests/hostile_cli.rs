@@ -1,7 +1,9 @@
-//! `wrl check` on hostile input, as a process: every case ends with exit 0, 1 or 2, quickly,
-//! and never with a panic message or a signal.
+//! `wrl check` on hostile input, as a process: every case ends with its documented exit code
+//! (0, 1 or 2) and first message, quickly and in bounded memory, and never with a panic
+//! message or a signal.
 
-use std::process::Command;
+use std::path::Path;
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 const H: &str = "#VRML V2.0 utf8\n";
@@ -86,7 +88,7 @@ const EXPECTED: &[(&str, i32, &str)] = &[
     (
         "proto bomb",
         1,
-        "an instance of PROTO `P7` makes at least 11111111 nodes",
+        "an instance of PROTO `P6` makes at least 1111111 nodes",
     ),
     (
         "gzip of 1e8 numbers",
@@ -135,6 +137,36 @@ fn gzip_bomb() -> Vec<u8> {
     out
 }
 
+/// Run `wrl check path`, stdout and stderr to files (a pipe left unread could block it), and
+/// watch its peak memory (VmHWM in /proc, on Linux) while it runs.
+fn check(path: &Path, dir: &Path) -> (Option<i32>, String, Duration, Option<u64>) {
+    let err = dir.join("stderr.txt");
+    let start = Instant::now();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_wrl"))
+        .arg("check")
+        .arg(path)
+        .stdout(Stdio::null())
+        .stderr(std::fs::File::create(&err).unwrap())
+        .spawn()
+        .expect("wrl runs");
+    let status_file = format!("/proc/{}/status", child.id());
+    let mut peak_kb = None;
+    let status = loop {
+        if let Some(status) = child.try_wait().unwrap() {
+            break status;
+        }
+        let hwm = std::fs::read_to_string(&status_file).ok().and_then(|s| {
+            let line = s.lines().find(|l| l.starts_with("VmHWM:"))?.to_string();
+            line.split_whitespace().nth(1)?.parse::<u64>().ok()
+        });
+        peak_kb = peak_kb.max(hwm);
+        std::thread::sleep(Duration::from_millis(2));
+    };
+    let elapsed = start.elapsed();
+    let stderr = String::from_utf8_lossy(&std::fs::read(&err).unwrap()).into_owned();
+    (status.code(), stderr, elapsed, peak_kb)
+}
+
 #[test]
 fn wrl_check_ends_cleanly_on_every_hostile_case() {
     let dir = std::env::temp_dir().join(format!("wrl-hostile-{}", std::process::id()));
@@ -142,34 +174,36 @@ fn wrl_check_ends_cleanly_on_every_hostile_case() {
     for (name, text) in side_files() {
         std::fs::write(dir.join(name), text).unwrap();
     }
+    // An optimised build must keep the promise (under a second each); a debug build
+    // on a busy machine gets more time.
+    let time_limit = Duration::from_secs(if cfg!(debug_assertions) { 30 } else { 1 });
+    let mut measured = false;
     for (name, bytes) in cases() {
         let path = dir.join(format!("{}.wrl", name.replace(' ', "-")));
         std::fs::write(&path, &bytes).unwrap();
-        let start = Instant::now();
-        let out = Command::new(env!("CARGO_BIN_EXE_wrl"))
-            .arg("check")
-            .arg(&path)
-            .output()
-            .expect("wrl runs");
-        let stderr = String::from_utf8_lossy(&out.stderr);
+        let (code, stderr, elapsed, peak_kb) = check(&path, &dir);
         assert!(
-            matches!(out.status.code(), Some(0..=2)),
-            "{name}: ended with {:?}: {stderr}",
-            out.status
+            matches!(code, Some(0..=2)),
+            "{name}: ended with {code:?} (a signal?): {stderr}"
         );
         assert!(!stderr.contains("panicked"), "{name}: {stderr}");
-        let &(_, code, phrase) = EXPECTED
+        let &(_, expected, phrase) = EXPECTED
             .iter()
             .find(|(n, _, _)| *n == name)
             .unwrap_or_else(|| panic!("{name}: no expected result"));
         let first = stderr.lines().next().unwrap_or("");
-        assert_eq!(out.status.code(), Some(code), "{name}: {stderr}");
+        assert_eq!(code, Some(expected), "{name}: {stderr}");
         assert!(first.contains(phrase), "{name}: {first}");
-        // Generous for debug builds on a busy machine; release takes a fraction of it.
-        assert!(
-            start.elapsed() < Duration::from_secs(60),
-            "{name} took {:?}",
-            start.elapsed()
-        );
+        eprintln!("{name}: exit {code:?} in {elapsed:?}, peak {peak_kb:?} kB");
+        assert!(elapsed < time_limit, "{name} took {elapsed:?}");
+        // The worst case (the bomb's check builds a PROTO of 111,111 nodes) stays well
+        // under 256 MB.
+        if let Some(kb) = peak_kb {
+            measured = true;
+            assert!(kb < 256 << 10, "{name} peaked at {kb} kB");
+        }
+    }
+    if !measured {
+        eprintln!("NOTE: /proc is absent here: peak memory was not measured");
     }
 }
