@@ -36,6 +36,15 @@ fn cases() -> Vec<(&'static str, Vec<u8>)> {
     bomb.push_str("P9 {}\n");
     cases.push(("proto bomb", bomb.into_bytes()));
     cases.push(("gzip of 1e8 numbers", gzip_bomb()));
+    // Arrays declared, not given: a few bytes that name billions of elements.
+    cases.push((
+        "image of 1e10 pixels",
+        format!("{H}Shape {{ appearance Appearance {{ texture PixelTexture {{ image 100000 100000 4 0xFF }} }} }}").into_bytes(),
+    ));
+    cases.push((
+        "mountain of 2^40 points",
+        format!("{H}EXTERNPROTO FractMountain [ field SFInt32 n ] \"urn:x-wrl:native:FractMountain\"\nShape {{ geometry FractMountain {{ n 1048577 }} }}\n").into_bytes(),
+    ));
     // Two files whose PROTOs instantiate each other through EXTERNPROTO (the second one is
     // written by `side_files`).
     cases.push((
@@ -94,6 +103,16 @@ const EXPECTED: &[(&str, i32, &str)] = &[
         "gzip of 1e8 numbers",
         1,
         "the gzip data inflated is larger than the limit of 67108864 bytes",
+    ),
+    (
+        "image of 1e10 pixels",
+        1,
+        "expected SFImage of 100000×100000 = 10000000000 pixels, found 1",
+    ),
+    (
+        "mountain of 2^40 points",
+        1,
+        "needs 549757386753 points, above the limit of 16785409 (Options::max_points)",
     ),
     (
         "externproto cycle",

@@ -82,7 +82,9 @@ pub enum NativeError {
         found: usize,
     },
     /// The output would have more points than the caller allows.
-    #[error("{node} with n = {n} needs {found} points, above the limit of {limit}")]
+    #[error(
+        "{node} with n = {n} needs {found} points, above the limit of {limit} (Options::max_points)"
+    )]
     TooManyPoints {
         /// `"TriangleGrid"` or `"FractMountain"`.
         node: &'static str,
@@ -502,7 +504,7 @@ mod tests {
             }),
             format!(
                 "FractMountain with n = 2147483647 needs 2305843008139952128 points, above the \
-                 limit of {DEFAULT_MAX_POINTS}"
+                 limit of {DEFAULT_MAX_POINTS} (Options::max_points)"
             )
         );
         assert_eq!(
@@ -557,7 +559,7 @@ mod tests {
         assert!(fract_mountain(&p, 289).is_ok());
         assert_eq!(
             fract_mountain(&p, 288).unwrap_err().to_string(),
-            "FractMountain with n = 10 needs 289 points, above the limit of 288"
+            "FractMountain with n = 10 needs 289 points, above the limit of 288 (Options::max_points)"
         );
         let t = TriangleGrid {
             n: 4,
