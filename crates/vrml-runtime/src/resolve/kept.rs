@@ -42,6 +42,14 @@ impl<'a> Resolver<'a, '_> {
             },
             at,
         )?;
+        // The name is in scope inside the node itself (4.6.2), as for built-in nodes.
+        if let Some(def) = def {
+            let binding = Binding {
+                node: id,
+                instance: None,
+            };
+            scope.defs.insert(def.text, binding);
+        }
         let mut body = Vec::with_capacity(node.body.len());
         for element in &node.body {
             match element {

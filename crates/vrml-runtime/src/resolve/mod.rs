@@ -337,29 +337,15 @@ impl<'a> Resolver<'a, '_> {
             Done,
         }
         let nodes = &self.scene.nodes;
-        // Kept fields (of unknown node types, browser extensions) hold nodes too.
-        let mut kept: HashMap<NodeId, Vec<&crate::scene::Field>> = HashMap::new();
-        for (id, k) in &self.scene.extension_fields {
-            if let crate::scene::Kept::Field(f) = k {
-                kept.entry(*id).or_default().push(f);
-            }
-        }
+        // Kept fields (of unknown node types, browser extensions: `Kept`) are not edges: what
+        // they mean is not known, and X3D metadata does refer to the node it annotates.
         let children = |id: NodeId| -> Vec<NodeId> {
             let node = &nodes[id.index()];
-            let unknown = match &node.kind {
-                NodeKind::Script(_) => return Vec::new(),
-                NodeKind::Unknown { body } => body.as_slice(),
-                _ => &[],
-            };
-            let unknown = unknown.iter().filter_map(|k| match k {
-                crate::scene::Kept::Field(f) => Some(f),
-                crate::scene::Kept::Text(_) => None,
-            });
-            let extension = kept.get(&id).into_iter().flatten().copied();
+            if matches!(node.kind, NodeKind::Script(_)) {
+                return Vec::new();
+            }
             node.fields
                 .iter()
-                .chain(unknown)
-                .chain(extension)
                 .flat_map(|f| f.value.nodes().iter().copied())
                 .filter(|c| c.index() < nodes.len())
                 .collect()
