@@ -59,7 +59,9 @@ pub struct WriteOptions {
 ///   A Script writes its declarations first, in order (`eventIn SFTime touch`,
 ///   `field SFNode target USE T`; a declared field always has its value), then `url`,
 ///   `directOutput` and `mustEvaluate` like built-in fields. An instance of an unloaded
-///   EXTERNPROTO writes the fields its file gave. A node of unknown type is its text, verbatim.
+///   EXTERNPROTO writes the fields its file gave. A node of unknown type, and a browser
+///   extension field, write their [`Kept`] fields in order: text as it was written, one field a
+///   line, and node values like any others.
 ///
 /// # Names
 /// A node gets a DEF name where one is needed: where it is shared (met more than once from the
@@ -68,7 +70,7 @@ pub struct WriteOptions {
 /// point back at its own Script). A node keeps the name it had in its file when that name is
 /// unique among the names written; a node that needs a name but has none, or whose name another
 /// node took first in print order, gets a generated one (`Name_2`, `Name_3`... or `_1`, `_2`...)
-/// that equals no node's own name and no word of an unknown node's text. A node that is neither
+/// that equals no node's own name and no word of a kept text. A node that is neither
 /// shared nor routed is written without a name: the flat scene has no use for it. Names that are
 /// not valid Ids (A.3) or are keywords are replaced like missing ones.
 ///
@@ -81,8 +83,9 @@ pub struct WriteOptions {
 ///
 /// # Limits
 /// Node ids outside [`Scene::nodes`] are left out (NULL in an SFNode, skipped in an MFNode,
-/// the ROUTE dropped). An unknown node's text is not read: a `USE` in it of a node outside that
-/// had to be renamed no longer finds it. Infinities and NaN, which VRML cannot spell, are written
+/// the ROUTE dropped). A kept text is not read (only an unknown node's interface declarations
+/// can hold nodes as text): a `USE` in one of a node outside that had to be renamed no longer
+/// finds it. Infinities and NaN, which VRML cannot spell, are written
 /// as the largest finite value and `0`.
 pub fn write(scene: &Scene, options: &WriteOptions) -> String {
     let mut bytes = Vec::new();
