@@ -94,7 +94,7 @@ pub fn write(scene: &Scene, options: &WriteOptions) -> String {
     String::from_utf8(bytes).unwrap_or_default()
 }
 
-/// [`write`] into an `io::Write`, a megabyte at a time: a scene with millions of points (an
+/// [`write()`] into an `io::Write`, a megabyte at a time: a scene with millions of points (an
 /// expanded mountain) is never held twice, as a scene and as one big string.
 pub fn write_to(
     scene: &Scene,
