@@ -139,12 +139,13 @@ impl<'a> Resolver<'a, '_> {
         found.map(|(access, ty, name)| MemberRef { name, ty, access })
     }
 
-    /// `name value` in a node body.
+    /// `name value` in a node body; `first` is where the body first gave this field.
     pub fn set_field(
         &mut self,
         id: NodeId,
         name: &Token<'a>,
         value: &'a Value<'a>,
+        first: vrml_parser::Span,
         scope: &mut Scope<'a, '_>,
     ) {
         let Some(member) = self.member(id, name.text, Dir::Value) else {
@@ -163,7 +164,11 @@ impl<'a> Resolver<'a, '_> {
                 if twice {
                     let message =
                         format!("field `{}` is given twice; the last value wins", name.text);
-                    self.warn(scope.at(name.span()), message);
+                    let labels = (first != name.span())
+                        .then(|| (scope.at(first), "first given here".to_string()))
+                        .into_iter()
+                        .collect();
+                    self.warn_with(scope.at(name.span()), message, labels);
                 }
             }
             None => node.fields.push(crate::Field {

@@ -7,7 +7,8 @@ use crate::scene::{Declaration, Field, Node, NodeKind};
 use crate::typing::default_value;
 use crate::value::FieldValue;
 use std::borrow::Cow;
-use vrml_parser::{self as syntax, AccessKind, BodyElement, DeclarationInit, Token};
+use std::collections::HashMap;
+use vrml_parser::{self as syntax, AccessKind, BodyElement, DeclarationInit, Span, Token};
 
 impl<'a> Resolver<'a, '_> {
     /// A node: a PROTO or EXTERNPROTO instance, a native, a built-in, or an unknown type.
@@ -97,9 +98,14 @@ impl<'a> Resolver<'a, '_> {
         declarations: bool,
         scope: &mut Scope<'a, '_>,
     ) {
+        // Where each field was first given, for "given twice".
+        let mut first_given: HashMap<&'a str, Span> = HashMap::new();
         for element in &node.body {
             match element {
-                BodyElement::Field { name, value } => self.set_field(id, name, value, scope),
+                BodyElement::Field { name, value } => {
+                    let first = *first_given.entry(name.text).or_insert(name.span());
+                    self.set_field(id, name, value, first, scope)
+                }
                 BodyElement::Is { name, is, target } => {
                     self.connect_is(id, name, is, target, scope)
                 }
