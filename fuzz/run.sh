@@ -1,12 +1,20 @@
 #!/usr/bin/env bash
-# fuzz/run.sh TARGET [SECONDS]: run one fuzz target (parse, resolve, splice, roundtrip) for
-# SECONDS (default 60), seeded with the fixtures and ../shared/corpus (when present).
+# fuzz/run.sh TARGET [SECONDS]: run one fuzz target (parse, resolve, splice, roundtrip), or
+# `all` of them one after the other, for SECONDS each (default 60), seeded with the fixtures and
+# ../shared/corpus (when present).
 # cargo-fuzz wants a nightly compiler for its flags; RUSTC_BOOTSTRAP=1 lets the stable one
 # accept them. Crashes land in fuzz/artifacts/TARGET/; keep each as a regression fixture.
 set -euo pipefail
 cd "$(dirname "$0")"
-target="${1:?usage: fuzz/run.sh parse|resolve|splice|roundtrip [SECONDS]}"
+target="${1:?usage: fuzz/run.sh parse|resolve|splice|roundtrip|all [SECONDS]}"
 seconds="${2:-60}"
+if [ "$target" = all ]; then
+  # Each target in turn, SECONDS each; stops at the first one that finds a crash.
+  for t in parse resolve splice roundtrip; do
+    "./$(basename "$0")" "$t" "$seconds"
+  done
+  exit 0
+fi
 command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz
 seeds="corpus/$target"
 mkdir -p "$seeds"
