@@ -555,7 +555,7 @@ impl<'s> Groups<'s> {
             if gap == " " {
                 continue;
             }
-            if gap.contains(',') {
+            if has_comma(gap) {
                 text.push(',');
             }
             if gap.contains('#') {
@@ -568,4 +568,19 @@ impl<'s> Groups<'s> {
             }
         }
     }
+}
+
+/// Whether trivia holds a comma outside its comments (a comment runs to the end of its line, and
+/// the commas in it are text).
+fn has_comma(trivia: &str) -> bool {
+    let mut in_comment = false;
+    trivia.bytes().any(|b| {
+        match b {
+            b'#' => in_comment = true,
+            b'\n' | b'\r' => in_comment = false,
+            b',' if !in_comment => return true,
+            _ => {}
+        }
+        false
+    })
 }
