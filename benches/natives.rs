@@ -6,22 +6,17 @@
 //! (8.4 million points) shows that the cost stays linear in the output.
 
 use std::hint::black_box;
-use std::time::Duration;
 
-use criterion::{
-    BenchmarkId, Criterion, SamplingMode, Throughput, criterion_group, criterion_main,
-};
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+
+mod common;
 use vrml_runtime::native::{
     DEFAULT_MAX_POINTS, FractMountain, TriangleGrid, fract_mountain, triangle_grid,
 };
 
 fn natives(c: &mut Criterion) {
     let mut group = c.benchmark_group("natives");
-    group
-        .sample_size(10)
-        .sampling_mode(SamplingMode::Flat)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2));
+    common::configure(&mut group, 2);
     for (kind, sizes) in [(0, &[257, 1025, 4097][..]), (1, &[257, 1025][..])] {
         for &n in sizes {
             let p = FractMountain {
@@ -70,11 +65,7 @@ fn natives(c: &mut Criterion) {
 /// file system.
 fn expand_and_write(c: &mut Criterion) {
     let mut group = c.benchmark_group("mountain_expand_write");
-    group
-        .sample_size(10)
-        .sampling_mode(SamplingMode::Flat)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(3));
+    common::configure(&mut group, 3);
     for n in [257u64, 1025] {
         let text = format!(
             "#VRML V2.0 utf8\nShape {{ geometry FractMountain {{ n {n} roughness 1.2 seed 1 }} }}\n"

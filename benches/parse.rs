@@ -19,9 +19,10 @@
 
 use std::hint::black_box;
 use std::path::Path;
-use std::time::Duration;
 
-use criterion::{Criterion, SamplingMode, Throughput, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+
+mod common;
 use vrml_parser::Document;
 use wrl_suite::generate;
 
@@ -134,7 +135,7 @@ fn floor(text: &str) -> (f64, usize) {
 
 fn parse(c: &mut Criterion, inputs: &[Input]) {
     let mut group = c.benchmark_group("parse");
-    configure(&mut group);
+    common::configure(&mut group, 3);
     for input in inputs {
         group.throughput(Throughput::BytesDecimal(input.bytes()));
         group.bench_function(input.name, |b| {
@@ -152,7 +153,7 @@ fn parse(c: &mut Criterion, inputs: &[Input]) {
 /// Runs `print` over the pre-parsed documents of every input, as group `name`.
 fn print(c: &mut Criterion, name: &str, inputs: &[Input], print: impl Fn(&Document<'_>) -> String) {
     let mut group = c.benchmark_group(name);
-    configure(&mut group);
+    common::configure(&mut group, 3);
     for input in inputs {
         let docs: Vec<Document<'_>> = input
             .texts
@@ -173,7 +174,7 @@ fn print(c: &mut Criterion, name: &str, inputs: &[Input], print: impl Fn(&Docume
 
 fn floor_group(c: &mut Criterion, inputs: &[Input]) {
     let mut group = c.benchmark_group("floor");
-    configure(&mut group);
+    common::configure(&mut group, 3);
     for input in inputs.iter().filter(|i| i.name == "mesh50mb") {
         let (sum, count) = floor(&input.texts[0]);
         eprintln!("floor: {count} numbers in {}, sum {sum:.1}", input.name);
@@ -196,15 +197,6 @@ fn floor_group(c: &mut Criterion, inputs: &[Input]) {
         });
     }
     group.finish();
-}
-
-/// Few flat samples and short times: see the module comment.
-fn configure(group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>) {
-    group
-        .sample_size(10)
-        .sampling_mode(SamplingMode::Flat)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(3));
 }
 
 fn benches(c: &mut Criterion) {

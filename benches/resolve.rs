@@ -9,19 +9,12 @@
 //! * `write/mesh50mb`: the resolved printer on the resolved mesh.
 
 use std::hint::black_box;
-use std::time::Duration;
 
-use criterion::{Criterion, SamplingMode, Throughput, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+
+mod common;
 use vrml_runtime::{Options, WriteOptions};
 use wrl_suite::generate;
-
-fn configure(group: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>) {
-    group
-        .sample_size(10)
-        .sampling_mode(SamplingMode::Flat)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(3));
-}
 
 fn parse_resolve(text: &str) -> vrml_runtime::Resolved {
     let document = vrml_parser::parse(text).expect("benchmark input parses");
@@ -31,7 +24,7 @@ fn parse_resolve(text: &str) -> vrml_runtime::Resolved {
 fn benches(c: &mut Criterion) {
     let mesh = generate::mesh(664_000);
     let mut group = c.benchmark_group("parse_resolve");
-    configure(&mut group);
+    common::configure(&mut group, 3);
     group.throughput(Throughput::BytesDecimal(mesh.len() as u64));
     group.bench_function("mesh50mb", |b| {
         b.iter(|| black_box(parse_resolve(black_box(&mesh)).scene.nodes.len()))
@@ -47,7 +40,7 @@ fn benches(c: &mut Criterion) {
 
     let resolved = parse_resolve(&mesh);
     let mut group = c.benchmark_group("write");
-    configure(&mut group);
+    common::configure(&mut group, 3);
     let out_len = vrml_runtime::write(&resolved.scene, &WriteOptions::default()).len();
     group.throughput(Throughput::BytesDecimal(out_len as u64));
     group.bench_function("mesh50mb", |b| {

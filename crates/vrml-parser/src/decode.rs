@@ -72,13 +72,7 @@ pub fn is_gzip(bytes: &[u8]) -> bool {
 }
 
 fn too_large(size: u64, limit: u64, what: &'static str, option: &'static str) -> ParseError {
-    let kind = ErrorKind::TooLarge {
-        size,
-        limit,
-        what,
-        option,
-    };
-    ParseError::new(kind, Span::default())
+    ParseError::too_large(size, limit, what, option, Span::default())
 }
 
 fn inflate(bytes: &[u8], limit: u64) -> Result<Vec<u8>, ParseError> {

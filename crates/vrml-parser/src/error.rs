@@ -90,6 +90,23 @@ impl ParseError {
         }
     }
 
+    /// [`ErrorKind::TooLarge`]: `what` has `size` bytes, over the `limit` that `option` sets.
+    pub(crate) fn too_large(
+        size: u64,
+        limit: u64,
+        what: &'static str,
+        option: &'static str,
+        span: Span,
+    ) -> ParseError {
+        let kind = ErrorKind::TooLarge {
+            size,
+            limit,
+            what,
+            option,
+        };
+        ParseError::new(kind, span)
+    }
+
     /// `path:line:col: error: message`, the source line and a caret under the span.
     pub fn render(&self, source: &str, path: &str) -> String {
         render(

@@ -195,38 +195,15 @@ impl<'s, 'o> Parser<'s, 'o> {
     /// Names longer than `Options::max_name_bytes` are refused: no real file has them, and a
     /// hostile one should not travel through every map and message of the resolver.
     fn limit_name(&self, token: &Token<'s>) -> PResult<()> {
-        if token.text.len() > self.options.max_name_bytes {
-            let limit = self.options.max_name_bytes as u64;
-            let kind = ErrorKind::TooLarge {
-                size: token.text.len() as u64,
-                limit,
-                what: "a name",
-                option: "Options::max_name_bytes",
-            };
-            return Err(ParseError::new(
-                kind,
-                Span::new(token.offset, token.offset + 1),
-            ));
-        }
-        Ok(())
+        let limit = self.options.max_name_bytes;
+        limit_token(token, limit, "a name", "Options::max_name_bytes")
     }
 
     /// A string, within `Options::max_string_bytes`.
     fn string(&mut self) -> PResult<Token<'s>> {
         let token = self.lx.string()?;
-        if token.text.len() > self.options.max_string_bytes {
-            let limit = self.options.max_string_bytes as u64;
-            let kind = ErrorKind::TooLarge {
-                size: token.text.len() as u64,
-                limit,
-                what: "a string",
-                option: "Options::max_string_bytes",
-            };
-            return Err(ParseError::new(
-                kind,
-                Span::new(token.offset, token.offset + 1),
-            ));
-        }
+        let limit = self.options.max_string_bytes;
+        limit_token(&token, limit, "a string", "Options::max_string_bytes")?;
         Ok(token)
     }
 
@@ -720,6 +697,27 @@ impl<'s, 'o> Parser<'s, 'o> {
     pub(crate) fn rest(&mut self) -> &'s str {
         self.lx.rest()
     }
+}
+
+/// A token longer than `limit` bytes is an error pointing at its start.
+#[inline]
+fn limit_token(
+    token: &Token<'_>,
+    limit: usize,
+    what: &'static str,
+    option: &'static str,
+) -> PResult<()> {
+    if token.text.len() <= limit {
+        return Ok(());
+    }
+    let span = Span::new(token.offset, token.offset + 1);
+    Err(ParseError::too_large(
+        token.text.len() as u64,
+        limit as u64,
+        what,
+        option,
+        span,
+    ))
 }
 
 fn describe(value: &Value<'_>) -> String {

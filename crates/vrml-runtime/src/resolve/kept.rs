@@ -119,27 +119,8 @@ impl<'a> Resolver<'a, '_> {
         target: &Token<'a>,
         scope: &mut Scope<'a, '_>,
     ) -> Option<Kept> {
-        let Some(env) = scope.is.as_deref() else {
-            self.error(
-                scope.at(is.span()),
-                "IS is allowed only inside a PROTO body (4.8.3)".into(),
-            );
-            return None;
-        };
-        let Some(index) = env
-            .proto
-            .interface
-            .iter()
-            .position(|m| m.name == target.text)
-        else {
-            let message = format!(
-                "IS `{}`: PROTO `{}` declares no such member",
-                target.text, env.proto.name
-            );
-            self.error(scope.at(target.span()), message);
-            return None;
-        };
-        let Some(value) = env.values[index].clone() else {
+        let index = self.is_member(is, target, scope)?;
+        let Some(value) = scope.is.as_deref()?.values[index].clone() else {
             let message = format!(
                 "`{} IS {}`: an event of a node of unknown type cannot be connected; left out",
                 name.text, target.text

@@ -57,6 +57,14 @@ pub(crate) struct ProtoDef<'a> {
 }
 
 impl ProtoDef<'_> {
+    /// A place in the file that defines this PROTO.
+    pub fn at(&self, span: Span) -> crate::Location {
+        crate::Location {
+            source: self.source,
+            span,
+        }
+    }
+
     pub fn members(&self) -> impl Iterator<Item = (AccessKind, FieldType, &str)> + Clone {
         self.interface.iter().map(|m| (m.access, m.ty, m.name))
     }
@@ -221,13 +229,7 @@ impl<'a> Resolver<'a, '_> {
         }
         let address = Rc::as_ptr(proto) as usize;
         if self.expanding.contains(&address) {
-            let labels = vec![(
-                crate::Location {
-                    source: proto.source,
-                    span: proto.name_span,
-                },
-                "PROTO defined here".to_string(),
-            )];
+            let labels = vec![(proto.at(proto.name_span), "PROTO defined here".to_string())];
             self.error_with(
                 at,
                 format!("PROTO `{}` instantiates itself (through EXTERNPROTO files): recursive PROTOs are illegal (4.8.3)", proto.name),
@@ -395,10 +397,7 @@ impl<'a> Resolver<'a, '_> {
         if depth >= self.options.max_proto_depth {
             return;
         }
-        let at = crate::Location {
-            source: proto.source,
-            span: proto.name_span,
-        };
+        let at = proto.at(proto.name_span);
         let what = format!("an instance of PROTO `{}`", proto.name);
         if !self.fits(proto.least_nodes, at, &what) {
             return;
@@ -445,15 +444,46 @@ impl<'a> Resolver<'a, '_> {
                 format!("PROTO `{}` has no field `{}`{hint}", proto.name, name.text)
             }
         };
-        let labels = vec![(
-            crate::Location {
-                source: proto.source,
-                span: proto.name_span,
-            },
-            "declared here".to_string(),
-        )];
+        let labels = vec![(proto.at(proto.name_span), "declared here".to_string())];
         self.error_with(scope.at(name.span()), message, labels);
         None
+    }
+
+    /// The member of the enclosing PROTO's interface that `IS target` names (its index), or the
+    /// error: IS outside a PROTO body, or no such member.
+    pub fn is_member(
+        &mut self,
+        is: &Token<'a>,
+        target: &Token<'a>,
+        scope: &Scope<'a, '_>,
+    ) -> Option<usize> {
+        let Some(env) = scope.is.as_deref() else {
+            self.error(
+                scope.at(is.span()),
+                "IS is allowed only inside a PROTO body (4.8.3)".into(),
+            );
+            return None;
+        };
+        let proto = &env.proto;
+        // The interface side may name an exposedField `zzz` as `set_zzz` or `zzz_changed` too.
+        let found = find(proto.members(), target.text, Dir::Any)
+            .or_else(|| find(proto.members(), target.text, Dir::In))
+            .or_else(|| find(proto.members(), target.text, Dir::Out));
+        let index = found.and_then(|(_, _, n)| proto.interface.iter().position(|m| m.name == n));
+        if index.is_none() {
+            let labels = vec![(
+                proto.at(proto.name_span),
+                "interface declared here".to_string(),
+            )];
+            let hint =
+                super::suggest::did_you_mean(target.text, proto.members().map(|(_, _, n)| n));
+            let message = format!(
+                "IS `{}`: PROTO `{}` declares no such member{hint}",
+                target.text, proto.name
+            );
+            self.error_with(scope.at(target.span()), message, labels);
+        }
+        index
     }
 
     /// Check `name IS target` for a member of kind `access` and type `ty` against the enclosing
@@ -469,45 +499,11 @@ impl<'a> Resolver<'a, '_> {
         target: &Token<'a>,
         scope: &mut Scope<'a, '_>,
     ) -> Option<(Option<FieldValue>, &'a str)> {
-        let Some(env) = scope.is.as_deref() else {
-            self.error(
-                scope.at(is.span()),
-                "IS is allowed only inside a PROTO body (4.8.3)".into(),
-            );
-            return None;
-        };
+        let index = self.is_member(is, target, scope)?;
+        let env = scope.is.as_deref()?;
         let proto = env.proto.clone();
-        // The interface side may name an exposedField `zzz` as `set_zzz` or `zzz_changed` too.
-        let found = find(proto.members(), target.text, Dir::Any)
-            .or_else(|| find(proto.members(), target.text, Dir::In))
-            .or_else(|| find(proto.members(), target.text, Dir::Out));
-        let Some(index) =
-            found.and_then(|(_, _, n)| proto.interface.iter().position(|m| m.name == n))
-        else {
-            let labels = vec![(
-                crate::Location {
-                    source: proto.source,
-                    span: proto.name_span,
-                },
-                "interface declared here".to_string(),
-            )];
-            let hint =
-                super::suggest::did_you_mean(target.text, proto.members().map(|(_, _, n)| n));
-            self.error_with(
-                scope.at(target.span()),
-                format!(
-                    "IS `{}`: PROTO `{}` declares no such member{hint}",
-                    target.text, proto.name
-                ),
-                labels,
-            );
-            return None;
-        };
         let m = &proto.interface[index];
-        let declared = crate::Location {
-            source: proto.source,
-            span: m.span,
-        };
+        let declared = proto.at(m.span);
         let labels = vec![(
             declared,
             format!("{} {} `{}` declared here", m.access, m.ty, m.name),

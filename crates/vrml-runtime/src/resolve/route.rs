@@ -89,17 +89,10 @@ impl<'a> Resolver<'a, '_> {
             let members = info.interface.iter().map(|(a, t, n)| (*a, *t, n.as_str()));
             let Some((_, ty, name)) = find(members.clone(), field.text, dir) else {
                 let message = match find(members.clone(), field.text, Dir::Any) {
-                    Some((access, _, _)) => format!(
-                        "expected an {what} of `{}`, found the {access} `{}` of PROTO `{}`{}",
-                        node.text,
-                        field.text,
-                        info.proto,
-                        if access == AccessKind::Field {
-                            " (a plain field cannot be routed)"
-                        } else {
-                            ""
-                        }
-                    ),
+                    Some((access, _, _)) => {
+                        let owner = format!("PROTO `{}`", info.proto);
+                        wrong_member(what, node.text, access, field.text, &owner)
+                    }
                     None => {
                         let fitting = members.filter(|(a, _, _)| dir.fits(*a)).map(|(_, _, n)| n);
                         let hint = super::suggest::did_you_mean(field.text, fitting);
@@ -144,17 +137,7 @@ impl<'a> Resolver<'a, '_> {
             None => {
                 let type_name = self.scene.nodes[id.index()].type_name.clone();
                 let message = match self.member(id, field.text, Dir::Any) {
-                    Some(m) => format!(
-                        "expected an {what} of `{}`, found the {} `{}` of {type_name}{}",
-                        node.text,
-                        m.access,
-                        field.text,
-                        if m.access == AccessKind::Field {
-                            " (a plain field cannot be routed)"
-                        } else {
-                            ""
-                        }
-                    ),
+                    Some(m) => wrong_member(what, node.text, m.access, field.text, &type_name),
                     None => {
                         let names = self.member_names(id, dir);
                         let hint = super::suggest::did_you_mean(
@@ -173,6 +156,17 @@ impl<'a> Resolver<'a, '_> {
             }
         }
     }
+}
+
+/// "expected an eventOut of `T`, found the field `f` of Owner": a member that exists but cannot
+/// be this end of a route.
+fn wrong_member(what: &str, node: &str, access: AccessKind, field: &str, owner: &str) -> String {
+    let why = if access == AccessKind::Field {
+        " (a plain field cannot be routed)"
+    } else {
+        ""
+    };
+    format!("expected an {what} of `{node}`, found the {access} `{field}` of {owner}{why}")
 }
 
 /// The event name of a member as a route end: an exposedField `zzz` is written `set_zzz` as a
