@@ -41,8 +41,10 @@
 //! * Deterministic: the same scene and options give the same meshes, bit for bit.
 //!
 //! # Limitations
-//! * Text is skipped (glyph outlines come later, in `src/text/`), and so are Inline nodes
-//!   (until the runtime reads them); both are listed in [`Tessellation::skipped`].
+//! * Text is drawn with the bundled DejaVu outlines ([`text`]): no kerning, no shaping.
+//! * Inline nodes are drawn only once `vrml_runtime::inline` has grafted their worlds into
+//!   the scene (`wrl` does); an Inline left in the scene is listed in
+//!   [`Tessellation::skipped`].
 //! * Billboard does not turn toward a viewer; LOD picks level 0 unless [`Options::viewer`]
 //!   is set.
 //! * Texture images are not read: ImageTexture and MovieTexture give their URLs.

@@ -25,7 +25,7 @@ pub struct Tessellation {
     /// How many places of Shape nodes the walk met (also those with NULL geometry or with
     /// geometry that was skipped).
     pub shapes: usize,
-    /// What is in the scene but was not converted, and why (Text, Inline, unknown node types,
+    /// What is in the scene but was not converted, and why (unread Inlines, unknown node types,
     /// unloaded EXTERNPROTO instances, geometry outside a Shape).
     pub skipped: Vec<Skipped>,
     /// Warnings about bad geometry input, each naming the node, the field and the place.
