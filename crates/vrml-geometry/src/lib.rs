@@ -67,12 +67,14 @@ mod primitives;
 mod report;
 pub mod text;
 mod text_site;
+mod viewer;
 mod world;
 
 pub use appearance::{
     Appearance, AppearanceId, Material, Texture, TextureSource, TextureTransform,
 };
 pub use mesh::{Mesh, MeshId, Primitives};
+pub use viewer::bound_viewpoint;
 pub use world::{Instance, Skipped, Summary, Tessellation, WorldTriangle};
 
 use vrml_runtime::{Location, Scene};

@@ -27,6 +27,11 @@ pub struct Args {
     /// Latitude bands of a Sphere.
     #[arg(long, value_name = "N", default_value_t = vrml_geometry::Options::default().stacks)]
     stacks: u32,
+    /// Choose LOD levels by their distance from the Viewpoint bound at load time (the first
+    /// in file order, or the default viewer at 0 0 10), as a browser would show the scene
+    /// first; without it, every LOD draws level 0, its most detailed.
+    #[arg(long)]
+    lod_from_viewpoint: bool,
     #[command(flatten)]
     input: InputArgs,
     #[command(flatten)]
@@ -61,11 +66,16 @@ pub fn run(args: &Args) -> Outcome {
     if inlined.iter().any(|d| d.is_error()) {
         return Outcome::Errors;
     }
-    let geometry_options = vrml_geometry::Options {
+    let mut geometry_options = vrml_geometry::Options {
         segments: args.segments,
         stacks: args.stacks,
         ..vrml_geometry::Options::default()
     };
+    if args.lod_from_viewpoint {
+        let viewer = vrml_geometry::bound_viewpoint(&resolved.scene, geometry_options.max_places);
+        // 6.53: the default viewer stands at (0, 0, 10).
+        geometry_options.viewer = Some(viewer.unwrap_or([0.0, 0.0, 10.0]));
+    }
     let tessellation = match vrml_geometry::tessellate(&resolved.scene, &geometry_options) {
         Ok(t) => t,
         Err(e) => {

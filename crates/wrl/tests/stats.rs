@@ -332,3 +332,49 @@ fn stats_prints_text_and_reports_errors_and_skips() {
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+/// `--lod-from-viewpoint` picks each LOD level by the bound Viewpoint's distance (6.26); without
+/// it, level 0. The LOD switches at 10 from its centre: a Box (12 triangles) near, a
+/// two-triangle IndexedFaceSet far.
+#[test]
+fn lod_levels_follow_the_bound_viewpoint_on_request() {
+    let lod = "LOD { range [ 10 ] level [
+        Shape { geometry Box {} }
+        Shape { geometry IndexedFaceSet { coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0, 0 1 0 ] }
+                                          coordIndex [ 0 1 2 3 -1 ] } }
+      ] }";
+    let near = format!("Viewpoint {{ position 0 0 5 }}\n{lod}");
+    // The first Viewpoint in file order is bound, wherever its Transform puts it; the second
+    // (close to the LOD) is not.
+    let far = format!(
+        "Transform {{ translation 0 0 20 children Viewpoint {{ position 0 0 5 }} }}\nViewpoint {{ position 0 0 1 }}\n{lod}"
+    );
+    let run = |name: &str, body: &str, flag: bool| {
+        let path = temp(name);
+        std::fs::write(&path, format!("#VRML V2.0 utf8\n{body}\n")).unwrap();
+        let p = path.to_str().unwrap();
+        let args: &[&str] = if flag {
+            &["stats", "--json", "--lod-from-viewpoint", p]
+        } else {
+            &["stats", "--json", p]
+        };
+        let out = wrl(args);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["triangles"].as_u64().unwrap()
+    };
+    assert_eq!(run("lod-near.wrl", &near, true), 12);
+    assert_eq!(run("lod-far.wrl", &far, true), 2);
+    assert_eq!(
+        run("lod-far0.wrl", &far, false),
+        12,
+        "level 0 without the flag"
+    );
+    // No Viewpoint: the default viewer at 0 0 10 is exactly at the range, which takes level 1.
+    assert_eq!(run("lod-default.wrl", lod, true), 2);
+}
