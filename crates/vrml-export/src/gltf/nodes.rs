@@ -381,7 +381,8 @@ impl Builder<'_> {
             "DirectionalLight" => (lights::Type::Directional, None, None),
             "PointLight" => (lights::Type::Point, None, Some(radius)),
             _ => {
-                let outer = f("cutOffAngle", 0.785398).clamp(1e-4, std::f32::consts::FRAC_PI_2);
+                // glTF: 0 < outer <= π/2, in double precision (f32's π/2 is just above it).
+                let outer = f("cutOffAngle", 0.785398).clamp(1e-4, 1.570_796_2);
                 let inner = f("beamWidth", 1.570796).clamp(0.0, outer * 0.999);
                 (
                     lights::Type::Spot,
