@@ -559,3 +559,27 @@ fn an_empty_scene_is_a_valid_document() {
     assert!(g.bin.is_empty());
     assert_eq!(g.count("buffers"), 0);
 }
+
+#[test]
+fn a_texture_with_alpha_gives_the_opacity_and_an_intensity_texture_keeps_the_diffuse_colour() {
+    let g = convert(&format!(
+        "{H}Shape {{ appearance Appearance {{ material Material {{ diffuseColor 0 0 0 transparency 1 }}
+             texture PixelTexture {{ image 1 1 4 0xFFEEDDAA }} }} {QUAD} }}
+         Transform {{ translation 3 0 0 children Shape {{ appearance Appearance {{ material Material {{ diffuseColor 0.5 0.25 1 transparency 0.5 }}
+             texture PixelTexture {{ image 1 1 1 0xAA }} }} {QUAD} }} }}"
+    ));
+    // Tables 4.5, 4.6: RGBA replaces the diffuse colour, its alpha replaces 1 − transparency.
+    let rgba = g.material(0);
+    assert_eq!(
+        rgba["pbrMetallicRoughness"]["baseColorFactor"],
+        json!([1.0, 1.0, 1.0, 1.0])
+    );
+    assert_eq!(rgba["alphaMode"], "BLEND");
+    // An intensity texture scales the diffuse colour; the opacity is 1 − transparency.
+    let grey = g.material(1);
+    assert_eq!(
+        grey["pbrMetallicRoughness"]["baseColorFactor"],
+        json!([0.5, 0.25, 1.0, 0.5])
+    );
+    assert_eq!(grey["alphaMode"], "BLEND");
+}

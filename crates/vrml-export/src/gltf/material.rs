@@ -4,7 +4,7 @@
 //! | VRML97 | glTF | why |
 //! |---|---|---|
 //! | `diffuseColor` | `baseColorFactor` rgb | the colour under white light; 1 1 1 when a Color node or an RGB texture replaces it (Table 4.6) |
-//! | `transparency` | `baseColorFactor` alpha = 1 − transparency, `alphaMode BLEND` when > 0 (or the texture has alpha) | VRML blends |
+//! | `transparency` | `baseColorFactor` alpha = 1 − transparency, `alphaMode BLEND` when > 0; with a 2- or 4-component texture alpha 1 and BLEND (the texture's alpha replaces 1 − transparency, Tables 4.5, 4.6) | VRML blends |
 //! | — | `metallicFactor` 0 | Phong materials are dielectric plastics: their highlight has the light's colour |
 //! | `shininess`, `specularColor` | `roughnessFactor` = 1 − s × (1 − r), r = (2 / (n + 2))^¼, n = 128 × shininess, s = max(specularColor) | r is the Blinn-Phong exponent as a GGX roughness (α = √(2/(n+2)), roughness = √α); with VRML's default black specularColor there is no highlight at all, which roughness 1 comes closest to (metallic-roughness always has a 4 % Fresnel highlight) |
 //! | `emissiveColor` | `emissiveFactor` | the same term |
@@ -45,7 +45,12 @@ impl Builder<'_> {
             Some(a) if !key.unlit_lines => self.look(a).texture,
             _ => None,
         };
-        let opacity = material.map_or(1.0, |m| 1.0 - unit(m.transparency));
+        let alpha_texture = textured.is_some_and(|t| matches!(t.components, 2 | 4));
+        // Tables 4.5, 4.6: a texture with alpha gives the opacity alone (transparency unused).
+        let opacity = match material {
+            Some(m) if !alpha_texture => 1.0 - unit(m.transparency),
+            _ => 1.0,
+        };
         let white = [1.0, 1.0, 1.0];
         let rgb = match (material, key.unlit_lines) {
             _ if key.colors => white,
@@ -53,7 +58,6 @@ impl Builder<'_> {
             (Some(m), false) if !textured.is_some_and(|t| t.components >= 3) => m.diffuse_color,
             _ => white,
         };
-        let alpha_texture = textured.is_some_and(|t| matches!(t.components, 2 | 4));
         let unlit = key.unlit_lines || material.is_none();
         let base_color_texture = textured.map(|t| {
             let extensions = t.transform.map(|e| json::extensions::texture::Info {

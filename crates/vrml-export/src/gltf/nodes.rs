@@ -20,7 +20,8 @@
 //! which is the height in the usual landscape window, and leaving `aspectRatio` out lets the
 //! viewer's window decide, as in VRML; in a portrait window the view is wider than VRML's.
 //! `znear` is half the first NavigationInfo's `avatarSize[0]` (default 0.125, 6.29) and
-//! `zfar` its `visibilityLimit` (none when 0).
+//! `zfar` its `visibilityLimit` (when 0, 10 × the world box's diagonal, at least 1000: some
+//! readers refuse a camera without `zfar`).
 //!
 //! Lights (6.16, 6.38, 6.45) through `KHR_lights_punctual`: `intensity` and `color` as they
 //! are, `range` from `radius`, a spot's `outerConeAngle` from `cutOffAngle` and
@@ -312,28 +313,44 @@ impl Builder<'_> {
         })
     }
 
-    /// The clipping planes of every camera from the NavigationInfo (6.29).
+    /// The clipping planes of every camera from the NavigationInfo (6.29). glTF lets `zfar`
+    /// out for an infinite far plane (VRML's `visibilityLimit 0`), but some readers
+    /// (view3dscene 4.2) refuse a camera without it, so it is then 10 times the diagonal of the
+    /// world's bounding box, at least 1000: beyond everything drawn.
     fn clip(&mut self, cameras: &[json::Index<json::Camera>], navigation: Option<NodeId>) {
-        let Some(nav) = navigation.map(|n| self.scene.node(n)) else {
+        if cameras.is_empty() {
             return;
-        };
+        }
+        let nav = navigation.map(|n| self.scene.node(n));
         let avatar = nav
-            .field("avatarSize")
+            .and_then(|n| n.field("avatarSize"))
             .and_then(|v| v.as_f32_slice())
             .unwrap_or(&[]);
         let near = avatar.first().map_or(0.125, |a| a / 2.0);
-        let far = nav
-            .field("visibilityLimit")
+        let limit = nav
+            .and_then(|n| n.field("visibilityLimit"))
             .and_then(|v| v.as_f32())
             .unwrap_or(0.0);
+        let far = if limit.is_finite() && limit > 0.0 {
+            limit
+        } else {
+            let diagonal = self
+                .tessellation
+                .summary()
+                .bounds
+                .map_or(0.0, |[lo, hi]| (Vec3::from(hi) - Vec3::from(lo)).length());
+            (10.0 * diagonal).max(1000.0)
+        };
         for c in cameras {
             if let Some(p) = self.root.cameras[c.value()].perspective.as_mut() {
                 if near.is_finite() && near > 0.0 {
                     p.znear = near;
                 }
-                if far.is_finite() && far > p.znear {
-                    p.zfar = Some(far);
-                }
+                p.zfar = Some(if far.is_finite() && far > p.znear {
+                    far
+                } else {
+                    p.znear * 1e6
+                });
             }
         }
     }

@@ -92,7 +92,7 @@ pub fn carry(transform: &TextureTransform) -> Carried {
             // is R(-r): r = -phi.
             return Carried::Extension(Extension {
                 offset: offset.to_array(),
-                rotation: -phi,
+                rotation: -phi + 0.0, // never -0
                 scale: [sx, sy],
             });
         }
@@ -279,11 +279,13 @@ fn encoded(bytes: Vec<u8>, max_pixels: u64) -> Result<Encoded, String> {
         let be =
             |i: usize| u32::from_be_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]);
         check(be(16) as u64, be(20) as u64)?;
+        // 4.6.11.2: a tRNS chunk (before the image data) counts as alpha.
+        let alpha = png_has_trns(&bytes);
         let components = match bytes[25] {
-            0 => 1,
+            0 => 1 + alpha as u8,
             4 => 2,
             6 => 4,
-            _ => 3, // RGB, palette
+            _ => 3 + alpha as u8, // RGB, palette
         };
         Ok(Encoded {
             bytes,
@@ -301,6 +303,20 @@ fn encoded(bytes: Vec<u8>, max_pixels: u64) -> Result<Encoded, String> {
     } else {
         Err("not a PNG, JPEG or GIF image".into())
     }
+}
+
+/// Whether a PNG has a tRNS chunk before its image data.
+fn png_has_trns(bytes: &[u8]) -> bool {
+    let mut i = 8;
+    while i + 8 <= bytes.len() {
+        let len = u32::from_be_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]) as usize;
+        match &bytes[i + 4..i + 8] {
+            b"tRNS" => return true,
+            b"IDAT" | b"IEND" => return false,
+            _ => i = i.saturating_add(12).saturating_add(len),
+        }
+    }
+    false
 }
 
 /// 1 for a greyscale JPEG (one component in its frame header), else 3.
