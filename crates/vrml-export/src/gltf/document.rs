@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use std::fmt::Display;
 use vrml_geometry::{AppearanceId, MeshId, Tessellation};
 use vrml_parser::{Code, Severity};
-use vrml_runtime::{Diagnostic, Location, NodeId, Scene};
+use vrml_runtime::{Diagnostic, NodeId, Scene};
 
 /// Which vertex array an accessor holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -94,7 +94,7 @@ impl<'a> Builder<'a> {
             severity: Severity::Warning,
             code,
             message,
-            location: node.location().unwrap_or(Location::default()),
+            location: node.location().unwrap_or_default(),
             labels: Vec::new(),
         });
     }

@@ -55,7 +55,7 @@ impl Builder<'_> {
         let rgb = match (material, key.unlit_lines) {
             _ if key.colors => white,
             (Some(m), true) => m.emissive_color,
-            (Some(m), false) if !textured.is_some_and(|t| t.components >= 3) => m.diffuse_color,
+            (Some(m), false) if textured.is_none_or(|t| t.components < 3) => m.diffuse_color,
             _ => white,
         };
         let unlit = key.unlit_lines || material.is_none();
@@ -115,9 +115,8 @@ impl Builder<'_> {
                 Some(m) if !unlit => m.emissive_color.map(unit),
                 _ => [0.0; 3],
             }),
-            extensions: unlit.then(|| json::extensions::material::Material {
+            extensions: unlit.then_some(json::extensions::material::Material {
                 unlit: Some(json::extensions::material::Unlit {}),
-                ..Default::default()
             }),
             ..Default::default()
         };

@@ -70,7 +70,7 @@ impl<'a> Builder<'a> {
         let textured = textured.filter(|_| mesh.tex_coords.len() == n);
         // Table 4.6: an RGB(A) texture replaces the Color node's colours; an intensity texture
         // modulates them.
-        let colors = mesh.colors.len() == n && !textured.is_some_and(|t| t.components >= 3);
+        let colors = mesh.colors.len() == n && textured.is_none_or(|t| t.components < 3);
         if !mesh.colors.is_empty() && mesh.colors.len() != n {
             self.warn(
                 mesh.node,

@@ -39,6 +39,7 @@ use glam::{Quat, Vec3};
 use gltf_json as json;
 use json::extensions::scene::khr_lights_punctual as lights;
 use json::validation::Checked::Valid;
+use std::f32::consts::{FRAC_PI_2, FRAC_PI_4};
 use vrml_parser::Code;
 use vrml_runtime::{Node, NodeId, NodeKind};
 
@@ -284,11 +285,11 @@ impl Builder<'_> {
         let fov = node
             .field("fieldOfView")
             .and_then(|v| v.as_f32())
-            .unwrap_or(0.785398);
+            .unwrap_or(FRAC_PI_4);
         let yfov = if fov.is_finite() && fov > 0.0 && fov < std::f32::consts::PI {
             fov
         } else {
-            0.785398
+            FRAC_PI_4
         };
         let name = node
             .field("description")
@@ -399,8 +400,8 @@ impl Builder<'_> {
             "PointLight" => (lights::Type::Point, None, Some(radius)),
             _ => {
                 // glTF: 0 < outer <= π/2, in double precision (f32's π/2 is just above it).
-                let outer = f("cutOffAngle", 0.785398).clamp(1e-4, 1.570_796_2);
-                let inner = f("beamWidth", 1.570796).clamp(0.0, outer * 0.999);
+                let outer = f("cutOffAngle", FRAC_PI_4).clamp(1e-4, 1.570_796_2);
+                let inner = f("beamWidth", FRAC_PI_2).clamp(0.0, outer * 0.999);
                 (
                     lights::Type::Spot,
                     Some(lights::Spot {
