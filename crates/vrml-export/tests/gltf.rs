@@ -583,3 +583,114 @@ fn a_texture_with_alpha_gives_the_opacity_and_an_intensity_texture_keeps_the_dif
     );
     assert_eq!(grey["alphaMode"], "BLEND");
 }
+
+#[test]
+fn a_node_used_twice_under_one_parent_is_two_places() {
+    let g = convert(&format!(
+        "{H}Group {{ children [ DEF A Transform {{ translation 1 0 0 children Shape {{ geometry Box {{}} }} }} USE A ] }}"
+    ));
+    let group = g.roots()[0];
+    let kids = g.children(group);
+    assert_eq!(kids.len(), 2, "{:?}", g.json["nodes"]);
+    assert_ne!(kids[0], kids[1]);
+    assert_eq!(g.shape_nodes().len(), 2);
+    assert_eq!(g.count("meshes"), 1);
+}
+
+#[test]
+fn switch_choices_not_drawn_are_left_out_with_their_cameras() {
+    let g = convert(&format!(
+        "{H}Switch {{ whichChoice 1 choice [
+           Group {{ children [ Shape {{ geometry Sphere {{}} }} Viewpoint {{ description \"hidden\" }} ] }}
+           DEF Shown Group {{ children [ Shape {{ geometry Box {{}} }} Viewpoint {{ description \"shown\" }} ] }} ] }}"
+    ));
+    assert_eq!(g.count("meshes"), 1);
+    assert_eq!(g.json["meshes"][0]["name"], "Box");
+    assert_eq!(g.count("cameras"), 1);
+    assert_eq!(g.json["cameras"][0]["name"], "shown");
+    let switch = g.roots()[0];
+    let shown = g.children(switch);
+    assert_eq!(shown.len(), 1);
+    assert_eq!(g.node(shown[0])["name"], "Shown");
+}
+
+#[test]
+fn lod_levels_follow_what_the_tessellation_chose() {
+    // With a viewer far away, the tessellation draws level 1; the hierarchy follows it.
+    let text = format!(
+        "{H}LOD {{ range [10] level [ Shape {{ geometry Sphere {{}} }} DEF Far Transform {{ children Shape {{ geometry Box {{}} }} }} ] }}"
+    );
+    let document = vrml_parser::parse(&text).unwrap();
+    let scene = vrml_runtime::resolve(&document, &Default::default())
+        .unwrap()
+        .scene;
+    let options = vrml_geometry::Options {
+        viewer: Some([0.0, 0.0, 100.0]),
+        ..Default::default()
+    };
+    let t = vrml_geometry::tessellate(&scene, &options).unwrap();
+    let mut out = Vec::new();
+    let report =
+        vrml_export::gltf::write(&scene, &t, &Default::default(), Container::Binary, &mut out)
+            .unwrap();
+    let g = read_glb(
+        out,
+        report.warnings.into_iter().map(|w| w.message).collect(),
+    );
+    assert!(g.warnings.is_empty(), "{:?}", g.warnings);
+    assert_eq!(g.count("meshes"), 1);
+    assert_eq!(g.json["meshes"][0]["name"], "Box");
+    let lod = g.roots()[0];
+    assert_eq!(g.node(g.children(lod)[0])["name"], "Far");
+}
+
+#[test]
+fn bad_meshes_are_repaired_or_left_out_with_warnings_never_a_panic() {
+    // The resolver and the tessellator keep bad numbers out; the writer does not rely on it.
+    let text = format!(
+        "{H}Shape {{ geometry DEF T IndexedFaceSet {{ coord Coordinate {{ point [0 0 0, 1 0 0, 0 1 0] }} coordIndex [0 1 2]
+            color Color {{ color [1 0 0, 0 1 0, 0 0 1] }} }} }}
+         Shape {{ geometry DEF Bad IndexedFaceSet {{ coord Coordinate {{ point [0 0 0, 1 0 0, 0 1 0] }} coordIndex [0 1 2] }} }}"
+    );
+    let document = vrml_parser::parse(&text).unwrap();
+    let scene = vrml_runtime::resolve(&document, &Default::default())
+        .unwrap()
+        .scene;
+    let mut t = vrml_geometry::tessellate(&scene, &Default::default()).unwrap();
+    let m = &mut t.meshes[0];
+    m.positions[1] = [f32::INFINITY, 2.0, f32::NAN];
+    m.normals[0] = [0.0, 0.0, 0.0];
+    m.normals[1] = [0.0, 3.0, 0.0];
+    m.colors[2] = [2.0, -1.0, f32::NAN];
+    if let vrml_geometry::Primitives::Triangles(tri) = &mut t.meshes[1].primitives {
+        tri[0][2] = 7;
+    }
+    let mut out = Vec::new();
+    let report =
+        vrml_export::gltf::write(&scene, &t, &Default::default(), Container::Binary, &mut out)
+            .unwrap();
+    let g = read_glb(
+        out,
+        report.warnings.into_iter().map(|w| w.message).collect(),
+    );
+    assert_eq!(g.warnings.len(), 2, "{:?}", g.warnings);
+    assert!(
+        g.warnings[0].starts_with("IndexedFaceSet \"T\": coordinates that are not finite"),
+        "{:?}",
+        g.warnings
+    );
+    assert!(
+        g.warnings[1].starts_with("IndexedFaceSet \"Bad\": index 7 is past the 3 vertices"),
+        "{:?}",
+        g.warnings
+    );
+    assert_eq!(g.count("meshes"), 1, "the bad mesh is left out");
+    let p = g.primitive(0);
+    let a = |name: &str| p["attributes"][name].as_u64().unwrap();
+    assert_eq!(g.floats(a("POSITION"))[3..6], [0.0, 2.0, 0.0]);
+    let bounds = &g.json["accessors"][a("POSITION") as usize];
+    assert_eq!(bounds["min"], json!([0.0, 0.0, 0.0]));
+    assert_eq!(bounds["max"], json!([0.0, 2.0, 0.0]));
+    assert_eq!(g.floats(a("NORMAL"))[..6], [0.0, 0.0, 1.0, 0.0, 1.0, 0.0]);
+    assert_eq!(g.floats(a("COLOR_0"))[6..9], [1.0, 0.0, 0.0]);
+}

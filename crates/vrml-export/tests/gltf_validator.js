@@ -17,6 +17,7 @@ const validator = require(path.join(process.argv[2], 'node_modules', 'gltf-valid
         errors: report.issues.numErrors,
         warnings: report.issues.numWarnings,
         messages: errors.slice(0, 5).map((m) => `${m.code} ${m.pointer || ''}: ${m.message}`),
+        warning_codes: report.issues.messages.filter((m) => m.severity === 1).map((m) => m.code),
       }));
     } catch (e) {
       console.log(JSON.stringify({ file, errors: 1, warnings: 0, messages: [`validator failed: ${e}`] }));

@@ -117,10 +117,16 @@ fn corpus_glb_files_pass_the_khronos_validator() {
     let stdout = String::from_utf8_lossy(&result.stdout);
     let mut checked = 0;
     let mut warnings = 0u64;
+    let mut codes: std::collections::BTreeMap<String, usize> = Default::default();
     for line in stdout.lines() {
         let v: serde_json::Value = serde_json::from_str(line).unwrap();
         checked += 1;
         warnings += v["warnings"].as_u64().unwrap_or(0);
+        for c in v["warning_codes"].as_array().into_iter().flatten() {
+            *codes
+                .entry(c.as_str().unwrap_or("?").to_string())
+                .or_default() += 1;
+        }
         if v["errors"].as_u64() != Some(0) {
             let file = PathBuf::from(v["file"].as_str().unwrap());
             let name = files.iter().find(|f| f.0 == file).map_or("?", |f| f.1);
@@ -129,7 +135,7 @@ fn corpus_glb_files_pass_the_khronos_validator() {
     }
     assert_eq!(checked, files.len(), "one report per file");
     report(&format!(
-        "gltf validator: {checked} .glb files of {} valid corpus files ({}), {not_converted} not converted (resolve/tessellate errors), {warnings} validator warnings, {} with errors",
+        "gltf validator: {checked} .glb files of {} valid corpus files ({}), {not_converted} not converted (resolve/tessellate errors), {warnings} validator warnings {codes:?}, {} with errors",
         valid.len(),
         if sample == 1 {
             "all".to_string()
