@@ -1,4 +1,4 @@
-//! Every `.glb` written for a valid corpus file passes the Khronos glTF validator with no
+//! Every `.glb` written for a valid (or unknown-nodes) corpus file passes the Khronos glTF validator with no
 //! errors. The validator is the npm package `gltf-validator`, installed by
 //! `scripts/install-gltf-validator.sh` into `${WRL_TOOLS_HOME:-$HOME/.cache/wrl-tools}` (or
 //! found through `WRL_GLTF_VALIDATOR=DIR`); without it, or without node or the corpus, the test
@@ -66,7 +66,7 @@ fn corpus_glb_files_pass_the_khronos_validator() {
         .filter_map(|l| {
             let mut cols = l.split('\t');
             let path = cols.next()?;
-            (cols.next()? == "valid").then_some(path)
+            matches!(cols.next()?, "valid" | "unknown-nodes").then_some(path)
         })
         .collect();
     let chosen: Vec<&str> = valid
@@ -92,7 +92,11 @@ fn corpus_glb_files_pass_the_khronos_validator() {
             gltf_common::convert_at(&decoded.text, &location, Some(&loader), Container::Binary)
         });
         match converted {
-            Ok(Ok((bytes, _))) => {
+            Ok(Ok((bytes, warnings))) => {
+                // Every drawn Shape finds its place in the node hierarchy.
+                if let Some(w) = warnings.iter().find(|w| w.contains("could not be placed")) {
+                    failures.push(format!("{path}: {w}"));
+                }
                 let file = out.path().join(format!("{i}.glb"));
                 std::fs::write(&file, bytes).unwrap();
                 files.push((file, *path));
@@ -135,7 +139,7 @@ fn corpus_glb_files_pass_the_khronos_validator() {
     }
     assert_eq!(checked, files.len(), "one report per file");
     report(&format!(
-        "gltf validator: {checked} .glb files of {} valid corpus files ({}), {not_converted} not converted (resolve/tessellate errors), {warnings} validator warnings {codes:?}, {} with errors",
+        "gltf validator: {checked} .glb files of {} valid and unknown-nodes corpus files ({}), {not_converted} not converted (resolve/tessellate errors), {warnings} validator warnings {codes:?}, {} with errors",
         valid.len(),
         if sample == 1 {
             "all".to_string()
