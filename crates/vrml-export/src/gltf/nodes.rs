@@ -7,7 +7,8 @@
 //! nodes at each place, which share the glTF meshes. The Shapes are matched, in walk order, to
 //! the tessellation's instances (by the path from the root), so whatever Switch choice or LOD
 //! level the tessellation drew is what is placed; Viewpoints and lights are taken where the
-//! grouping rules make them part of the world (the chosen Switch choice, LOD level 0).
+//! grouping rules make them part of the world (the chosen Switch choice, LOD level 0). A
+//! Billboard is a plain node: its turn toward the viewer is not carried (glTF has none).
 //!
 //! A Transform (6.52, `T × C × R × SR × S × -SR × -C`) is one node with translation, rotation
 //! and scale when `scaleOrientation` does not matter (no rotation, or a uniform scale):

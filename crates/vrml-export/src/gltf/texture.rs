@@ -293,8 +293,10 @@ fn encoded(bytes: Vec<u8>, max_pixels: u64) -> Result<Encoded, String> {
             components,
         })
     } else if bytes.starts_with(&[0xFF, 0xD8, 0xFF]) {
+        let (components, width, height) = jpeg_frame(&bytes).ok_or("bad JPEG: no frame header")?;
+        check(width as u64, height as u64)?;
         Ok(Encoded {
-            components: jpeg_components(&bytes),
+            components,
             bytes,
             mime: "image/jpeg",
         })
@@ -319,22 +321,25 @@ fn png_has_trns(bytes: &[u8]) -> bool {
     false
 }
 
-/// 1 for a greyscale JPEG (one component in its frame header), else 3.
-fn jpeg_components(bytes: &[u8]) -> u8 {
+/// A JPEG's frame header: components (1 for greyscale, else 3), width and height.
+fn jpeg_frame(bytes: &[u8]) -> Option<(u8, u16, u16)> {
     let mut i = 2;
     while i + 9 < bytes.len() {
         if bytes[i] != 0xFF {
-            return 3;
+            return None;
         }
         let marker = bytes[i + 1];
         let len = u16::from_be_bytes([bytes[i + 2], bytes[i + 3]]) as usize;
-        // SOF0..SOF15, except DHT (C4), JPG (C8) and DAC (CC).
+        // SOF0..SOF15, except DHT (C4), JPG (C8) and DAC (CC): length, precision, height,
+        // width, components.
         if (0xC0..=0xCF).contains(&marker) && !matches!(marker, 0xC4 | 0xC8 | 0xCC) {
-            return if bytes[i + 9] == 1 { 1 } else { 3 };
+            let height = u16::from_be_bytes([bytes[i + 5], bytes[i + 6]]);
+            let width = u16::from_be_bytes([bytes[i + 7], bytes[i + 8]]);
+            return Some((if bytes[i + 9] == 1 { 1 } else { 3 }, width, height));
         }
         i += 2 + len;
     }
-    3
+    None
 }
 
 fn gif_as_png(
