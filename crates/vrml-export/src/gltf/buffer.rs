@@ -136,6 +136,12 @@ fn put3(v: [f32; 3], chunk: &mut Vec<u8>) {
 
 fn write_data(data: &Data, out: &mut dyn Write, chunk: &mut Vec<u8>) -> std::io::Result<()> {
     match data {
+        // glTF is little-endian: on such a machine the arrays are their own bytes.
+        #[cfg(target_endian = "little")]
+        Data::Vec3(v) => out.write_all(bytemuck::cast_slice(v)),
+        #[cfg(target_endian = "little")]
+        Data::Indices(i, IndexWidth::U32) => out.write_all(bytemuck::cast_slice(i)),
+        #[cfg(not(target_endian = "little"))]
         Data::Vec3(v) => stream(v, out, chunk, |p, c| put3(*p, c)),
         Data::FiniteVec3(v) => stream(v, out, chunk, |p, c| {
             put3(p.map(|x| if x.is_finite() { x } else { 0.0 }), c)
@@ -150,6 +156,7 @@ fn write_data(data: &Data, out: &mut dyn Write, chunk: &mut Vec<u8>) -> std::io:
         Data::Indices(i, IndexWidth::U16) => stream(i, out, chunk, |&i, c| {
             c.extend_from_slice(&(i as u16).to_le_bytes())
         }),
+        #[cfg(not(target_endian = "little"))]
         Data::Indices(i, IndexWidth::U32) => {
             stream(i, out, chunk, |&i, c| c.extend_from_slice(&i.to_le_bytes()))
         }

@@ -6,6 +6,7 @@
 use super::buffer::{Data, IndexWidth, is_unit};
 use super::document::{Attribute, Builder, MaterialKey, def_name};
 use crate::Error;
+use glam::Vec3;
 use gltf_json as json;
 use json::accessor::{ComponentType, Type};
 use json::buffer::Target;
@@ -52,7 +53,13 @@ impl<'a> Builder<'a> {
                 "{n} vertices in one mesh: glTF indices are at most 32 bits"
             )));
         }
-        if let Some(bad) = indices.and_then(|i| i.iter().find(|&&i| i as usize >= n)) {
+        // The largest index first (a pass the compiler vectorises), the culprit only if needed.
+        let too_big =
+            indices.is_some_and(|i| i.iter().copied().max().is_some_and(|m| m as usize >= n));
+        if let Some(bad) = indices
+            .filter(|_| too_big)
+            .and_then(|i| i.iter().find(|&&i| i as usize >= n))
+        {
             self.warn(
                 mesh.node,
                 "",
@@ -141,20 +148,29 @@ impl<'a> Builder<'a> {
         self.cached((id, Attribute::Position), |b| {
             let mesh = &b.tessellation.meshes[id.index()];
             let p = &mesh.positions;
-            let mut lo = [f32::INFINITY; 3];
-            let mut hi = [f32::NEG_INFINITY; 3];
-            let mut finite = true;
-            for v in p {
-                for k in 0..3 {
-                    let x = v[k];
-                    if x.is_finite() {
-                        lo[k] = lo[k].min(x);
-                        hi[k] = hi[k].max(x);
-                    } else {
-                        finite = false;
-                    }
+            // One branch-free pass: min, max, and `x * 0` summed, which is NaN as soon as one
+            // component is NaN or infinite.
+            let (mut lo, mut hi, mut poison) = (
+                Vec3::splat(f32::INFINITY),
+                Vec3::splat(f32::NEG_INFINITY),
+                Vec3::ZERO,
+            );
+            for &v in p {
+                let v = Vec3::from(v);
+                lo = lo.min(v);
+                hi = hi.max(v);
+                poison += v * 0.0;
+            }
+            let finite = poison == Vec3::ZERO;
+            if !finite {
+                (lo, hi) = (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY));
+                for &v in p {
+                    let v = Vec3::from(v.map(|x| if x.is_finite() { x } else { 0.0 }));
+                    lo = lo.min(v);
+                    hi = hi.max(v);
                 }
             }
+            let (lo, hi) = (lo.to_array(), hi.to_array());
             let data = if finite {
                 Data::Vec3(p)
             } else {
@@ -164,10 +180,6 @@ impl<'a> Builder<'a> {
                     Code::Geometry,
                     "coordinates that are not finite numbers are written as 0",
                 );
-                for k in 0..3 {
-                    lo[k] = if lo[k] > 0.0 { 0.0 } else { lo[k] };
-                    hi[k] = if hi[k] < 0.0 { 0.0 } else { hi[k] };
-                }
                 Data::FiniteVec3(p)
             };
             let n = p.len();
