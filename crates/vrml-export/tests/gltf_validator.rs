@@ -4,7 +4,8 @@
 //! found through `WRL_GLTF_VALIDATOR=DIR`); without it, or without node or the corpus, the test
 //! prints SKIPPED and returns.
 //!
-//! Every valid file is validated (about 15 s in a debug build, one node process for all);
+//! Every valid file is validated (about 15 s in a debug build, one node process for all), one
+//! in ten as `.gltf` too;
 //! `WRL_GLTF_SAMPLE=N` validates every N-th file only, for a quick look.
 
 mod gltf_common;
@@ -100,6 +101,19 @@ fn corpus_glb_files_pass_the_khronos_validator() {
                 let file = out.path().join(format!("{i}.glb"));
                 std::fs::write(&file, bytes).unwrap();
                 files.push((file, *path));
+                // One file in ten as `.gltf` too: the JSON container with its data URI.
+                if i % 10 == 0
+                    && let Ok((text, _)) = gltf_common::convert_at(
+                        &decoded.text,
+                        &location,
+                        Some(&loader),
+                        Container::Json,
+                    )
+                {
+                    let file = out.path().join(format!("{i}.gltf"));
+                    std::fs::write(&file, text).unwrap();
+                    files.push((file, *path));
+                }
             }
             // Files that do not resolve or tessellate are the other corpus tests' business.
             Ok(Err(_)) => not_converted += 1,
@@ -139,7 +153,7 @@ fn corpus_glb_files_pass_the_khronos_validator() {
     }
     assert_eq!(checked, files.len(), "one report per file");
     report(&format!(
-        "gltf validator: {checked} .glb files of {} valid and unknown-nodes corpus files ({}), {not_converted} not converted (resolve/tessellate errors), {warnings} validator warnings {codes:?}, {} with errors",
+        "gltf validator: {checked} .glb and .gltf files of {} valid and unknown-nodes corpus files ({}), {not_converted} not converted (resolve/tessellate errors), {warnings} validator warnings {codes:?}, {} with errors",
         valid.len(),
         if sample == 1 {
             "all".to_string()
