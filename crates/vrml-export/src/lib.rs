@@ -2,28 +2,53 @@
 //! Transform hierarchy, materials, textures, cameras and lights kept), Wavefront OBJ with its
 //! MTL, binary STL and binary little-endian PLY with vertex colours.
 //!
-//! Every writer takes a resolved [`Scene`] and its [`Tessellation`] (made once by
-//! `vrml_geometry::tessellate`, shared by all formats) and streams to a [`Write`]; what it could
+//! Every writer takes a resolved [`Scene`](vrml_runtime::Scene) and its [`Tessellation`](vrml_geometry::Tessellation) (made once by
+//! `vrml_geometry::tessellate`, shared by all formats) and streams to a [`Write`](std::io::Write); what it could
 //! not carry over is a warning in the returned [`Report`], never a silent drop.
 //!
-//! OWNERSHIP (remove this paragraph when both halves are in): `gltf/` is written by one helper,
-//! `obj.rs`, `stl.rs`, `ply.rs` and `wrl convert`'s wiring by another. The shared items below are
-//! the contract between them; change them only together.
+//! ```
+//! let text = "#VRML V2.0 utf8
+//! Transform { scale 2 2 2 children DEF B Shape { geometry Box {} } }";
+//! let document = vrml_parser::parse(text).unwrap();
+//! let scene = vrml_runtime::resolve(&document, &Default::default()).unwrap().scene;
+//! let tessellation = vrml_geometry::tessellate(&scene, &Default::default()).unwrap();
+//! let mut stl = Vec::new();
+//! let report = vrml_export::write_stl(&scene, &tessellation, &mut stl).unwrap();
+//! assert!(report.warnings.is_empty());
+//! assert_eq!(stl.len(), 80 + 4 + 12 * 50); // header, count, 12 facets
+//! assert_eq!(u32::from_le_bytes(stl[80..84].try_into().unwrap()), 12);
+//! ```
+//!
+//! # Guarantees (OBJ, STL, PLY)
+//! * World space: every place of a Shape (a USE'd Shape once per place) with its world matrix
+//!   applied; triangles counterclockwise seen from the front, also under a mirroring transform
+//!   ([`vrml_geometry::Instance::reverses_winding`]).
+//! * Streaming: output goes out in 64 KiB chunks as it is made (give the writers a file, or
+//!   a `BufWriter`); only the small per-place buffers and, for PLY, a weld table per mesh are
+//!   held.
+//! * Bad data never panics: a vertex that is not finite in world space is left out with what
+//!   touches it, a triangle of zero area keeps a zero normal (STL), lines and points where the
+//!   format has none are left out; each with a warning naming the node and its place.
+//!
+//! # Limitations
+//! * OBJ and MTL cannot hold a PixelTexture (MTL refers to image files) or a MovieTexture:
+//!   warned about, left out. PLY does not bake textures into its vertex colours (warned about).
+//! * Indices are 32-bit: more than 2^31 vertices in a PLY, or 2^32 triangles in an STL, is
+//!   [`Error::TooBig`].
 
 #![forbid(unsafe_code)]
 
 pub mod gltf;
 mod obj;
+mod place;
 mod ply;
 mod stl;
 
-pub use obj::write_obj;
+pub use obj::{Mtl, write_obj};
 pub use ply::write_ply;
 pub use stl::write_stl;
 
-use std::io::Write;
-use vrml_geometry::Tessellation;
-use vrml_runtime::{Diagnostic, Loader, Scene};
+use vrml_runtime::{Diagnostic, Loader};
 
 /// What the writers need besides the scene: where textures come from, and the limits.
 #[derive(Clone, Copy)]
@@ -66,7 +91,3 @@ pub enum Error {
     #[error("{0}")]
     TooBig(String),
 }
-
-/// Keep the unused-import lint quiet until the writers use these.
-#[allow(dead_code)]
-fn _contract(_: &Scene, _: &Tessellation, _: &mut dyn Write) {}

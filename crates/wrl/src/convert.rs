@@ -1,11 +1,21 @@
 //! `wrl convert FILE -o OUT [--expand]`: the scene in another format, chosen by OUT's
 //! extension. Each format family is one arm of [`Format`]; the input is read, parsed and
 //! resolved once here (its errors stop the conversion), then the arm writes.
+//!
+//! X3D is written from the document (or the resolved scene with `--expand`). The mesh formats
+//! (glTF, OBJ, STL, PLY) are written from the scene with its Inline worlds grafted in
+//! (`vrml_runtime::inline`), tessellated once (`vrml_geometry::tessellate`, `--segments` and
+//! `--stacks` as in `wrl stats`); the syntax tree is dropped before tessellating, since nothing
+//! after resolving needs it. Textures are read through the same sandboxed loader as Inlines.
 
-use crate::io::InputArgs;
+use crate::io::{Input, InputArgs};
 use crate::report::{ReportArgs, Reporter};
-use crate::resolve::{ResolveArgs, resolve};
+use crate::resolve::{ResolveArgs, loader, location, resolve, resolve_world};
 use crate::{Outcome, io};
+use std::path::Path;
+use vrml_export::gltf::Container;
+use vrml_parser::{Code, Severity};
+use vrml_runtime::{Diagnostic, Resolved};
 use vrml_x3d::Encoding;
 
 /// Arguments of `wrl convert`.
@@ -15,13 +25,22 @@ pub struct Args {
     file: String,
     /// Where to write, atomically; the extension chooses the format: `.x3d` (X3D XML
     /// encoding), `.x3dv` (X3D classic VRML encoding), `.x3dz` / `.x3dvz` (the same,
-    /// gzip-compressed).
+    /// gzip-compressed), `.glb` / `.gltf` (glTF 2.0, binary or JSON), `.obj` (Wavefront OBJ,
+    /// with its materials in OUT's name with `.mtl`, written beside it), `.stl` (binary STL),
+    /// `.ply` (binary little-endian PLY with vertex colours). The mesh formats hold the
+    /// triangles, lines and points of every Shape in world space (Inline worlds included).
     #[arg(short, long, value_name = "OUT")]
     output: String,
-    /// Write the flattened scene (PROTOs expanded, natives generated, as `wrl expand`) instead
-    /// of the scene as written (PROTOs, DEF/USE, ROUTEs and comments kept).
+    /// X3D only: write the flattened scene (PROTOs expanded, natives generated, as `wrl
+    /// expand`) instead of the scene as written (PROTOs, DEF/USE, ROUTEs and comments kept).
     #[arg(long)]
     expand: bool,
+    /// Mesh formats: facets around the axis of Cone, Cylinder and Sphere.
+    #[arg(long, value_name = "N", default_value_t = vrml_geometry::Options::default().segments)]
+    segments: u32,
+    /// Mesh formats: latitude bands of a Sphere.
+    #[arg(long, value_name = "N", default_value_t = vrml_geometry::Options::default().stacks)]
+    stacks: u32,
     #[command(flatten)]
     input: InputArgs,
     #[command(flatten)]
@@ -34,6 +53,17 @@ pub struct Args {
 enum Format {
     /// X3D, ISO/IEC 19776-1 or -2.
     X3d { encoding: Encoding, gzip: bool },
+    /// Triangles, lines and points in world space.
+    Mesh(Mesh),
+}
+
+/// The formats written from the tessellated scene.
+#[derive(Clone, Copy)]
+enum Mesh {
+    Gltf(Container),
+    Obj,
+    Stl,
+    Ply,
 }
 
 impl Format {
@@ -45,6 +75,11 @@ impl Format {
             "x3dz" => x3d(Encoding::Xml, true),
             "x3dv" => x3d(Encoding::Classic, false),
             "x3dvz" => x3d(Encoding::Classic, true),
+            "glb" => Some(Format::Mesh(Mesh::Gltf(Container::Binary))),
+            "gltf" => Some(Format::Mesh(Mesh::Gltf(Container::Json))),
+            "obj" => Some(Format::Mesh(Mesh::Obj)),
+            "stl" => Some(Format::Mesh(Mesh::Stl)),
+            "ply" => Some(Format::Mesh(Mesh::Ply)),
             _ => None,
         }
     }
@@ -54,11 +89,18 @@ impl Format {
 pub fn run(args: &Args) -> Outcome {
     let Some(format) = Format::from_path(&args.output) else {
         eprintln!(
-            "wrl: cannot tell the format of `{}` from its extension (.x3d, .x3dv, .x3dz, .x3dvz)",
+            "wrl: cannot tell the format of `{}` from its extension (.x3d, .x3dv, .x3dz, .x3dvz, .glb, .gltf, .obj, .stl, .ply)",
             args.output
         );
         return Outcome::Failed;
     };
+    if args.expand && matches!(format, Format::Mesh(_)) {
+        eprintln!(
+            "wrl: --expand is for X3D output; `{}` is written from the tessellated scene",
+            args.output
+        );
+        return Outcome::Failed;
+    }
     let options = args.input.options();
     let mut reporter = Reporter::new(&args.report);
     let input = match io::read(&args.file, &options, &mut reporter) {
@@ -70,6 +112,26 @@ pub fn run(args: &Args) -> Outcome {
         Err(outcome) => return outcome,
     };
     let main = (input.name.as_str(), input.text.as_str());
+    if let Format::Mesh(mesh) = format {
+        let (resolved, inlined) =
+            match resolve_world(&input, &document, &args.resolve, &options) {
+                Ok(world) => world,
+                Err(e) => {
+                    let all = found.iter().chain(&e.errors).chain(&e.warnings);
+                    reporter.report(main, &e.sources, all);
+                    return Outcome::Errors;
+                }
+            };
+        // The syntax tree has done its work: the scene owns everything the writers need, and a
+        // big mesh's tree is worth freeing before the meshes are built.
+        drop(document);
+        let all = found.iter().chain(&resolved.warnings).chain(&inlined);
+        reporter.report(main, &resolved.sources, all);
+        if inlined.iter().any(|d| d.is_error()) {
+            return Outcome::Errors;
+        }
+        return write_mesh(args, mesh, &input, &resolved, &mut reporter);
+    }
     let resolved = match resolve(&input, &document, &args.resolve, &options) {
         Ok(resolved) => resolved,
         Err(e) => {
@@ -79,6 +141,7 @@ pub fn run(args: &Args) -> Outcome {
         }
     };
     match format {
+        Format::Mesh(_) => unreachable!("written above"),
         Format::X3d { encoding, gzip } => {
             let x3d_options = vrml_x3d::Options::default();
             let (x3d, warnings) = if args.expand {
@@ -101,4 +164,118 @@ pub fn run(args: &Args) -> Outcome {
             }
         }
     }
+}
+
+/// Tessellate the resolved scene and write it in a mesh format.
+fn write_mesh(
+    args: &Args,
+    format: Mesh,
+    input: &Input,
+    resolved: &Resolved,
+    reporter: &mut Reporter,
+) -> Outcome {
+    let main = (input.name.as_str(), input.text.as_str());
+    let scene = &resolved.scene;
+    let geometry_options = vrml_geometry::Options {
+        segments: args.segments,
+        stacks: args.stacks,
+        ..vrml_geometry::Options::default()
+    };
+    let tessellation = match vrml_geometry::tessellate(scene, &geometry_options) {
+        Ok(t) => t,
+        Err(e) => {
+            let location = match &e {
+                vrml_geometry::Error::TooManyPrimitives { location, .. } => *location,
+                vrml_geometry::Error::TooManyPlaces { .. } => None,
+            };
+            match location {
+                Some(location) => {
+                    let d = Diagnostic {
+                        severity: Severity::Error,
+                        code: Code::Limit,
+                        message: e.to_string(),
+                        location,
+                        labels: Vec::new(),
+                    };
+                    reporter.report(main, &resolved.sources, [&d]);
+                }
+                None => eprintln!("{}: error: {e}", input.name),
+            }
+            return Outcome::Errors;
+        }
+    };
+    reporter.report(main, &resolved.sources, &tessellation.warnings);
+    let loader = loader(input, &args.resolve);
+    let location = location(input);
+    let options = vrml_export::Options {
+        loader: Some(&loader),
+        location: &location,
+        ..vrml_export::Options::default()
+    };
+    let output = io::Output {
+        path: Some(&args.output),
+        keep: false,
+        gzip: false,
+    };
+    // The writers' own error (a format too small for the scene) goes out as an I/O error of the
+    // output, named with it.
+    let mut report = vrml_export::Report::default();
+    let mut mtl_text = Vec::new();
+    let mtl_path = Path::new(&args.output).with_extension("mtl");
+    let written = output.stream(|w| {
+        let result = match format {
+            Mesh::Gltf(container) => {
+                vrml_export::gltf::write(scene, &tessellation, &options, container, w)
+            }
+            Mesh::Stl => vrml_export::write_stl(scene, &tessellation, w),
+            Mesh::Ply => vrml_export::write_ply(scene, &tessellation, w),
+            Mesh::Obj => {
+                let name = mtl_path.file_name().unwrap_or_default().to_string_lossy();
+                let folder = output_folder(&args.output);
+                let mtl = vrml_export::Mtl {
+                    name: &name,
+                    folder: &folder,
+                    out: &mut mtl_text,
+                };
+                vrml_export::write_obj(scene, &tessellation, &options, w, mtl)
+            }
+        };
+        match result {
+            Ok(r) => {
+                report = r;
+                Ok(())
+            }
+            Err(vrml_export::Error::Io(e)) => Err(e),
+            Err(e) => Err(std::io::Error::other(e.to_string())),
+        }
+    });
+    reporter.report(main, &resolved.sources, &report.warnings);
+    if let Err(outcome) = written {
+        return outcome;
+    }
+    if let Mesh::Obj = format {
+        // The materials, beside the OBJ (small: one entry per Appearance), also atomically.
+        let mtl_name = mtl_path.to_string_lossy();
+        let mtl = io::Output {
+            path: Some(&mtl_name),
+            keep: false,
+            gzip: false,
+        };
+        if let Err(outcome) = mtl.stream(|w| w.write_all(&mtl_text)) {
+            return outcome;
+        }
+    }
+    Outcome::Clean
+}
+
+/// The absolute folder `output` is written to, for texture paths relative to it (empty when
+/// it cannot be found: the paths are then absolute).
+fn output_folder(output: &str) -> String {
+    let folder = match Path::new(output).parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    std::fs::canonicalize(folder)
+        .map(|p| p.to_string_lossy().into_owned())
+        .unwrap_or_default()
 }
