@@ -448,12 +448,12 @@ fn obj_groups_per_place_named_by_def_with_materials_per_appearance() {
         .iter()
         .map(|o| o.triangles.iter().map(area).sum())
         .collect();
-    for (got, want) in areas.iter().zip([24.0, 96.0, 96.0, 24.0]) {
+    for (got, want) in areas.iter().zip([24.0, 96.0, 24.0, 24.0]) {
         assert!((got - want).abs() < 1e-9, "{areas:?}");
     }
-    // World space: the wheel at x = 5 ± 2, the USE at x = -5 ± 2.
+    // World space: the wheel at x = 5 ± 2, the USE (unscaled) at x = -5 ± 1.
     assert!(objects[1].triangles.iter().flatten().all(|p| (p.x - 5.0).abs() == 2.0));
-    assert!(objects[2].triangles.iter().flatten().all(|p| (p.x + 5.0).abs() == 2.0));
+    assert!(objects[2].triangles.iter().flatten().all(|p| (p.x + 5.0).abs() == 1.0));
     // Normals are unit and agree with the winding (counterclockwise from the front).
     for o in &objects {
         assert_eq!(o.normals.len(), o.triangles.len());
