@@ -103,15 +103,17 @@ pub fn run(args: &Args) -> Outcome {
     }
     let options = args.input.options();
     let mut reporter = Reporter::new(&args.report);
-    let input = match io::read(&args.file, &options, &mut reporter) {
+    let mut input = match io::read(&args.file, &options, &mut reporter) {
         Ok(input) => input,
         Err(outcome) => return outcome,
     };
+    memtrace("read");
     let (document, found) = match input.parse(&options, &mut reporter) {
         Ok(parsed) => parsed,
         Err(outcome) => return outcome,
     };
     let main = (input.name.as_str(), input.text.as_str());
+    memtrace("parsed");
     if let Format::Mesh(mesh) = format {
         let (resolved, inlined) =
             match resolve_world(&input, &document, &args.resolve, &options) {
@@ -125,12 +127,13 @@ pub fn run(args: &Args) -> Outcome {
         // The syntax tree has done its work: the scene owns everything the writers need, and a
         // big mesh's tree is worth freeing before the meshes are built.
         drop(document);
+        memtrace("resolved, document dropped");
         let all = found.iter().chain(&resolved.warnings).chain(&inlined);
         reporter.report(main, &resolved.sources, all);
         if inlined.iter().any(|d| d.is_error()) {
             return Outcome::Errors;
         }
-        return write_mesh(args, mesh, &input, &resolved, &mut reporter);
+        return write_mesh(args, mesh, &mut input, &options, &resolved, &mut reporter);
     }
     let resolved = match resolve(&input, &document, &args.resolve, &options) {
         Ok(resolved) => resolved,
@@ -167,14 +170,47 @@ pub fn run(args: &Args) -> Outcome {
 }
 
 /// Tessellate the resolved scene and write it in a mesh format.
+///
+/// A plain input file (not standard input, not gzip, UTF-8 as it is) does not keep its text
+/// while the meshes are built and written: after resolving, the text serves only to show the
+/// source lines of warnings, and for a big mesh it is the largest thing in memory. It is read
+/// again at the end if there are warnings to show (without source lines if the file changed
+/// in between).
 fn write_mesh(
     args: &Args,
     format: Mesh,
-    input: &Input,
+    input: &mut Input,
+    parse: &vrml_parser::Options,
     resolved: &Resolved,
     reporter: &mut Reporter,
 ) -> Outcome {
-    let main = (input.name.as_str(), input.text.as_str());
+    let plain = input.name != "<stdin>" && !input.gzip && input.not_utf8.is_none();
+    let length = input.text.len();
+    if plain {
+        input.text = String::new();
+    }
+    let input = &*input;
+    let mut warnings: Vec<Diagnostic> = Vec::new();
+    let show = |reporter: &mut Reporter, warnings: &[Diagnostic]| {
+        if warnings.is_empty() {
+            return;
+        }
+        let again;
+        let text = if plain {
+            // Quietly: the file was read once already; an error now only loses the source
+            // lines.
+            again = std::fs::read(&input.name)
+                .ok()
+                .and_then(|bytes| vrml_parser::decode_owned(bytes, parse).ok())
+                .map(|d| d.text.into_owned())
+                .filter(|t| t.len() == length)
+                .unwrap_or_default();
+            again.as_str()
+        } else {
+            input.text.as_str()
+        };
+        reporter.report((&input.name, text), &resolved.sources, warnings);
+    };
     let scene = &resolved.scene;
     let geometry_options = vrml_geometry::Options {
         segments: args.segments,
@@ -197,14 +233,16 @@ fn write_mesh(
                         location,
                         labels: Vec::new(),
                     };
-                    reporter.report(main, &resolved.sources, [&d]);
+                    show(reporter, std::slice::from_ref(&d));
                 }
                 None => eprintln!("{}: error: {e}", input.name),
             }
             return Outcome::Errors;
         }
     };
-    reporter.report(main, &resolved.sources, &tessellation.warnings);
+    memtrace("tessellated");
+    let mut tessellation = tessellation;
+    warnings.append(&mut tessellation.warnings);
     let loader = loader(input, &args.resolve);
     let location = location(input);
     let options = vrml_export::Options {
@@ -249,7 +287,10 @@ fn write_mesh(
             Err(e) => Err(std::io::Error::other(e.to_string())),
         }
     });
-    reporter.report(main, &resolved.sources, &report.warnings);
+    memtrace("written");
+    drop(tessellation);
+    warnings.append(&mut report.warnings);
+    show(reporter, &warnings);
     if let Err(outcome) = written {
         return outcome;
     }
@@ -278,4 +319,12 @@ fn output_folder(output: &str) -> String {
     std::fs::canonicalize(folder)
         .map(|p| p.to_string_lossy().into_owned())
         .unwrap_or_default()
+}
+
+fn memtrace(stage: &str) {
+    if std::env::var_os("WRL_MEMTRACE").is_some() {
+        let s = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+        let f: Vec<&str> = s.lines().filter(|l| l.starts_with("VmRSS") || l.starts_with("VmHWM")).collect();
+        eprintln!("memtrace {stage}: {f:?}");
+    }
 }

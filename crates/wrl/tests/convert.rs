@@ -288,7 +288,7 @@ fn glb_and_gltf_are_written() {
 }
 
 /// Every valid corpus file: its STL has `wrl stats`' triangle count and (summed here from the
-/// STL's corners) its area within 1e-3; PLY and OBJ convert too. A sample of every 8th file
+/// STL's corners) its area within 1e-3; PLY and OBJ convert too. A sample of every 3rd file
 /// by default (debug CI), all of them with `WRL_CONVERT_CORPUS=all`.
 #[test]
 fn corpus_stl_agrees_with_stats_and_ply_obj_convert() {
@@ -298,7 +298,7 @@ fn corpus_stl_agrees_with_stats_and_ply_obj_convert() {
         return;
     };
     let all = std::env::var("WRL_CONVERT_CORPUS").is_ok_and(|v| v == "all");
-    let step = if all { 1 } else { 8 };
+    let step = if all { 1 } else { 3 };
     let dir = folder("corpus");
     let (mut files, mut triangles, mut failures) = (0, 0u64, Vec::new());
     let valid: Vec<&str> = table

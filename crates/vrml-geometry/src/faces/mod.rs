@@ -312,55 +312,37 @@ fn build(
     let index = p.coord_index;
     let mut ks: Vec<u32> = Vec::with_capacity(16);
 
-    // Pass 1: face normals, triangle count, the box of the points in use.
+    // Pass 1: face normals, triangle count, the box of the points in use (faces split
+    // across threads: each face's normal is a pure function of its corners).
     let faces = index.iter().filter(|&&i| i < 0).count()
         + usize::from(index.last().is_some_and(|&i| i >= 0));
-    let mut face_normals: Vec<[f32; 3]> = Vec::with_capacity(faces);
-    let mut triangles = 0usize;
-    let mut lo = Vec3::splat(f32::INFINITY);
-    let mut hi = Vec3::splat(f32::NEG_INFINITY);
+    let mut face_normals: Vec<[f32; 3]> = vec![[0.0; 3]; faces];
     let want_box = matches!(p.tex_coord, TexCoord::BoundingBox);
-    // Per point, the sum of its faces' normals, for creaseAngle smoothing.
-    let smooth = Smoothing::wanted(p);
-    let mut gather = smooth.then(|| Gather::new(points.len(), p.crease_angle));
-    let mut clean = true;
-    let mut separators = Count::default();
-    for_each_face(index, &mut separators, |f, start, end| {
-        face_normals.push([0.0; 3]);
-        let face = corners(points.len(), index, start, end, &mut ks);
-        clean &= matches!(face, Face::Ok) && ks.len() == end - start;
-        match face {
-            Face::OutOfRange(v) => problems.out_of_range.add(f, i64::from(v)),
-            Face::Degenerate => problems.degenerate.add(f, 0),
-            Face::Ok => match newell(points, index, &ks) {
-                None => {
-                    clean = false;
-                    problems.degenerate.add(f, 0);
-                }
-                Some(n) => {
-                    let n = n.normalize().as_vec3();
-                    let n = if p.ccw { n } else { -n };
-                    face_normals[f] = n.into();
-                    triangles += ks.len() - 2;
-                    if let Some(g) = &mut gather {
-                        for &k in &ks {
-                            g.add(index[k as usize] as usize, n);
-                        }
-                    }
-                    if want_box {
-                        for &k in &ks {
-                            let q = Vec3::from(points[index[k as usize] as usize]);
-                            lo = lo.min(q);
-                            hi = hi.max(q);
-                        }
-                    }
-                }
-            },
-        }
-    });
-    problems.separators = separators;
+    let pass = face_pass(points, index, p.ccw, want_box, &mut face_normals);
+    problems.separators = pass.separators;
+    problems.out_of_range = pass.out_of_range;
+    problems.degenerate = pass.degenerate;
+    let (triangles, clean, lo, hi) = (pass.triangles, pass.clean, pass.lo, pass.hi);
     if triangles > limits.triangles {
         return Err(TooMany(triangles));
+    }
+    // Per point, the sum of its faces' normals, for creaseAngle smoothing: in face order, on
+    // one thread, so that the sums are the same bit for bit whatever the number of threads.
+    let smooth = Smoothing::wanted(p);
+    let mut gather = smooth.then(|| Gather::new(points.len(), p.crease_angle));
+    if let Some(g) = &mut gather {
+        let kept = Kept {
+            points: points.len(),
+            index,
+            face_normals: &face_normals,
+            clean,
+        };
+        kept.each(&mut ks, |f, ks| {
+            let n = Vec3::from(face_normals[f]);
+            for &k in ks {
+                g.add(index[k as usize] as usize, n);
+            }
+        });
     }
 
     // Pass 2: what smoothing needs (nothing for flat shading or given normals).
@@ -441,6 +423,157 @@ fn build(
         }
     });
     Ok((weld.finish(), out))
+}
+
+/// What pass 1 found over a run of faces.
+struct FacePass {
+    triangles: usize,
+    /// Every face kept whole (see [`Kept::clean`]).
+    clean: bool,
+    separators: Count,
+    out_of_range: Count,
+    degenerate: Count,
+    lo: Vec3,
+    hi: Vec3,
+}
+
+impl FacePass {
+    /// The faces of `self` followed by those of `next`.
+    fn then(mut self, next: FacePass) -> FacePass {
+        let first = |a: &mut Count, b: Count| {
+            if a.n == 0 {
+                *a = b;
+            } else {
+                a.n += b.n;
+            }
+        };
+        self.triangles += next.triangles;
+        self.clean &= next.clean;
+        first(&mut self.separators, next.separators);
+        first(&mut self.out_of_range, next.out_of_range);
+        first(&mut self.degenerate, next.degenerate);
+        self.lo = self.lo.min(next.lo);
+        self.hi = self.hi.max(next.hi);
+        self
+    }
+}
+
+/// Below this many coordIndex values, pass 1 stays on the calling thread.
+const PARALLEL_MIN: usize = 1 << 16;
+
+/// Face normals of every face of `index` into `normals` (zero for a face that is skipped),
+/// with the counts of pass 1. Large meshes are cut into runs of whole faces, one per thread;
+/// the results do not depend on the cut (each normal depends on its face alone, the counts
+/// merge in order).
+fn face_pass(
+    points: &[[f32; 3]],
+    index: &[i32],
+    ccw: bool,
+    want_box: bool,
+    normals: &mut [[f32; 3]],
+) -> FacePass {
+    let threads = if index.len() < PARALLEL_MIN {
+        1
+    } else {
+        std::thread::available_parallelism().map_or(1, |n| n.get().min(8))
+    };
+    if threads == 1 {
+        return face_run(points, index, 0, 0, ccw, want_box, normals);
+    }
+    // Cut after a separator near each multiple of len / threads.
+    let mut cuts = vec![0usize];
+    for t in 1..threads {
+        let at = (index.len() * t / threads).max(*cuts.last().unwrap());
+        let after = index[at..].iter().position(|&i| i < 0).map(|k| at + k + 1);
+        match after {
+            Some(end) if end < index.len() => cuts.push(end),
+            _ => break,
+        }
+    }
+    cuts.push(index.len());
+    cuts.dedup();
+    let mut runs = Vec::new();
+    let mut rest = normals;
+    let mut face = 0;
+    for w in cuts.windows(2) {
+        let run = &index[w[0]..w[1]];
+        let faces = run.iter().filter(|&&i| i < 0).count()
+            + usize::from(w[1] == index.len() && run.last().is_some_and(|&i| i >= 0));
+        let (mine, others) = std::mem::take(&mut rest).split_at_mut(faces);
+        rest = others;
+        runs.push((w[0], face, run, mine));
+        face += faces;
+    }
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = runs
+            .into_iter()
+            .map(|(offset, face, run, mine)| {
+                scope.spawn(move || face_run(points, run, offset, face, ccw, want_box, mine))
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("face normals do not panic"))
+            .reduce(FacePass::then)
+            .expect("at least one run")
+    })
+}
+
+/// [`face_pass`] over one run of whole faces: `index` starts at position `offset` of the
+/// whole coordIndex, with face number `first_face`.
+fn face_run(
+    points: &[[f32; 3]],
+    index: &[i32],
+    offset: usize,
+    first_face: usize,
+    ccw: bool,
+    want_box: bool,
+    normals: &mut [[f32; 3]],
+) -> FacePass {
+    let mut pass = FacePass {
+        triangles: 0,
+        clean: true,
+        separators: Count::default(),
+        out_of_range: Count::default(),
+        degenerate: Count::default(),
+        lo: Vec3::splat(f32::INFINITY),
+        hi: Vec3::splat(f32::NEG_INFINITY),
+    };
+    let mut ks: Vec<u32> = Vec::with_capacity(16);
+    let mut separators = Count::default();
+    for_each_face(index, &mut separators, |f, start, end| {
+        let face = corners(points.len(), index, start, end, &mut ks);
+        pass.clean &= matches!(face, Face::Ok) && ks.len() == end - start;
+        let at = first_face + f;
+        match face {
+            Face::OutOfRange(v) => pass.out_of_range.add(at, i64::from(v)),
+            Face::Degenerate => pass.degenerate.add(at, 0),
+            Face::Ok => match newell(points, index, &ks) {
+                None => {
+                    pass.clean = false;
+                    pass.degenerate.add(at, 0);
+                }
+                Some(n) => {
+                    let n = n.normalize().as_vec3();
+                    let n = if ccw { n } else { -n };
+                    normals[f] = n.into();
+                    pass.triangles += ks.len() - 2;
+                    if want_box {
+                        for &k in &ks {
+                            let q = Vec3::from(points[index[k as usize] as usize]);
+                            pass.lo = pass.lo.min(q);
+                            pass.hi = pass.hi.max(q);
+                        }
+                    }
+                }
+            },
+        }
+    });
+    if separators.n > 0 {
+        separators.first += offset;
+    }
+    pass.separators = separators;
+    pass
 }
 
 /// A given normal for corner `k` of face `f`, renormalised (6.30: they shall be unit length);

@@ -21,7 +21,10 @@ pub(crate) struct Weld {
 
 impl Weld {
     pub fn new(points: usize, colors: bool, tex: bool) -> Weld {
-        let capacity = points.min(1 << 24);
+        // Smooth meshes have about one vertex per point, creases and seams a few more: room
+        // for a quarter more avoids doubling a big array for the last few (the spare room is
+        // given back in `finish`).
+        let capacity = points.saturating_add(points / 4).min(1 << 24);
         Weld {
             head: vec![NONE; points],
             next: Vec::with_capacity(capacity),
@@ -96,7 +99,11 @@ impl Weld {
     }
 
     /// The vertex arrays.
-    pub fn finish(self) -> Vertices {
+    pub fn finish(mut self) -> Vertices {
+        self.positions.shrink_to_fit();
+        self.normals.shrink_to_fit();
+        self.colors.shrink_to_fit();
+        self.tex_coords.shrink_to_fit();
         Vertices {
             positions: self.positions,
             normals: self.normals,
