@@ -236,6 +236,27 @@ impl Kept<'_> {
             visit(f, ks);
         });
     }
+
+    /// `visit(f, points)` for every kept face, `points` being its corners' point numbers (the
+    /// coordIndex values): for the passes that need no corner positions, without copying a
+    /// clean face's corners.
+    #[inline]
+    pub fn each_points(&self, buf: &mut Vec<i32>, mut visit: impl FnMut(usize, &[i32])) {
+        let mut ignored = Count::default();
+        let mut ks = Vec::new();
+        for_each_face(self.index, &mut ignored, |f, start, end| {
+            if self.face_normals[f] == [0.0; 3] {
+                return;
+            }
+            if self.clean {
+                visit(f, &self.index[start..end]);
+            } else if matches!(corners(self.points, self.index, start, end, &mut ks), Face::Ok) {
+                buf.clear();
+                buf.extend(ks.iter().map(|&k| self.index[k as usize]));
+                visit(f, buf);
+            }
+        });
+    }
 }
 
 /// The area vector of a polygon (Newell's normal, twice the area for a planar one), in f64 and
@@ -337,10 +358,11 @@ fn build(
             face_normals: &face_normals,
             clean,
         };
-        kept.each(&mut ks, |f, ks| {
+        let mut buf = Vec::new();
+        kept.each_points(&mut buf, |f, vs| {
             let n = Vec3::from(face_normals[f]);
-            for &k in ks {
-                g.add(index[k as usize] as usize, n);
+            for &v in vs {
+                g.add(v as usize, n);
             }
         });
     }

@@ -89,69 +89,69 @@ impl Smoothing {
     /// Smoothing of the kept faces from what pass 1 gathered: rows of faces (one more pass) only
     /// for the points whose faces spread too far to share the mean.
     pub fn new(p: &Polygons, kept: &Kept, gather: Gather, work: usize) -> Smoothing {
-        let index = kept.index;
-        let mut offsets = vec![0u32];
-        let per_point: Vec<PointNormal> = gather
+        // Candidates: points whose faces the first-normal test of pass 1 could not clear.
+        const CANDIDATE: u32 = NONE - 1;
+        let mut candidates = 0usize;
+        let mut per_point: Vec<PointNormal> = gather
             .points
             .iter()
             .map(|g| {
                 let degree = g.degree & !OUTSIDE;
                 let mean = Vec3::from(g.sum).normalize_or_zero();
-                if g.degree & OUTSIDE == 0 && mean != Vec3::ZERO || degree == 0 {
-                    PointNormal {
-                        mean: mean.into(),
-                        row: NONE,
-                    }
-                } else {
-                    let row = (offsets.len() - 1) as u32;
-                    offsets.push(offsets[offsets.len() - 1] + degree);
-                    PointNormal {
-                        mean: [0.0; 3],
-                        row,
-                    }
+                let clear = g.degree & OUTSIDE == 0 && mean != Vec3::ZERO || degree == 0;
+                candidates += usize::from(!clear);
+                PointNormal {
+                    mean: mean.into(),
+                    row: if clear { NONE } else { CANDIDATE },
                 }
             })
             .collect();
+        let mut ks = Vec::with_capacity(16);
+        // The first-normal test is conservative: a candidate whose faces all lie within half
+        // the crease angle of their mean takes the mean after all. One pass over the corners
+        // finds the others (on creases); only they get rows of faces and compare pairs.
+        const ROW: u32 = NONE - 2;
+        if candidates > 0 {
+            let half_cos = (p.crease_angle * 0.5).cos();
+            kept.each_points(&mut ks, |f, vs| {
+                let n_f = Vec3::from(kept.face_normals[f]);
+                for &v in vs {
+                    let q = &mut per_point[v as usize];
+                    if q.row == CANDIDATE {
+                        let mean = Vec3::from(q.mean);
+                        if mean == Vec3::ZERO || n_f.dot(mean) <= half_cos {
+                            q.row = ROW;
+                        }
+                    }
+                }
+            });
+        }
+        let mut offsets = vec![0u32];
+        for (q, g) in per_point.iter_mut().zip(&gather.points) {
+            match q.row {
+                CANDIDATE => q.row = NONE,
+                ROW => {
+                    q.row = (offsets.len() - 1) as u32;
+                    q.mean = [0.0; 3];
+                    offsets.push(offsets[offsets.len() - 1] + (g.degree & !OUTSIDE));
+                }
+                _ => {}
+            }
+        }
         let rows = offsets.len() - 1;
         let mut faces = Vec::new();
         if rows > 0 {
             let mut fill = offsets[..rows].to_vec();
             faces = vec![0u32; offsets[rows] as usize];
-            let mut ks = Vec::with_capacity(16);
-            kept.each(&mut ks, |f, ks| {
-                for &k in ks {
-                    let r = per_point[index[k as usize] as usize].row;
+            kept.each_points(&mut ks, |f, vs| {
+                for &v in vs {
+                    let r = per_point[v as usize].row;
                     if r != NONE {
                         faces[fill[r as usize] as usize] = f as u32;
                         fill[r as usize] += 1;
                     }
                 }
             });
-        }
-        // The first-normal test is conservative: a point whose faces all lie within half the
-        // crease angle of their mean takes the mean after all, and compares no pairs.
-        let mut per_point = per_point;
-        if rows > 0 {
-            let half_cos = (p.crease_angle * 0.5).cos();
-            for (v, g) in gather.points.iter().enumerate() {
-                let r = per_point[v].row;
-                if r == NONE {
-                    continue;
-                }
-                let Some(mean) = Vec3::from(g.sum).try_normalize() else {
-                    continue;
-                };
-                let around = &faces[offsets[r as usize] as usize..offsets[r as usize + 1] as usize];
-                if around
-                    .iter()
-                    .all(|&f| Vec3::from(kept.face_normals[f as usize]).dot(mean) > half_cos)
-                {
-                    per_point[v] = PointNormal {
-                        mean: mean.into(),
-                        row: NONE,
-                    };
-                }
-            }
         }
         drop(gather);
         Smoothing {
