@@ -499,7 +499,19 @@ fn face_pass(
     } else {
         std::thread::available_parallelism().map_or(1, |n| n.get().min(8))
     };
-    if threads == 1 {
+    face_pass_on(threads, points, index, ccw, want_box, normals)
+}
+
+/// [`face_pass`] on `threads` threads.
+fn face_pass_on(
+    threads: usize,
+    points: &[[f32; 3]],
+    index: &[i32],
+    ccw: bool,
+    want_box: bool,
+    normals: &mut [[f32; 3]],
+) -> FacePass {
+    if threads <= 1 {
         return face_run(points, index, 0, 0, ccw, want_box, normals);
     }
     // Cut after a separator near each multiple of len / threads.
@@ -692,5 +704,66 @@ impl BoxAxes {
     fn map(&self, p: [f32; 3]) -> [f32; 2] {
         let d = Vec3::from(p) - self.lo;
         [d[self.s] * self.inv, d[self.t] * self.inv]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Pass 1 gives the same normals and counts, bit for bit, however many threads share it;
+    /// with bad faces (out of range, degenerate, separators below -1) spread over the runs.
+    #[test]
+    fn face_pass_is_the_same_on_any_number_of_threads() {
+        let n = 200;
+        let mut points = Vec::new();
+        let mut seed = 12345u32;
+        let mut next = || {
+            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+            (seed >> 8) as f32 / (1 << 24) as f32
+        };
+        for i in 0..n {
+            for j in 0..n {
+                points.push([i as f32, next(), j as f32]);
+            }
+        }
+        let mut index = Vec::new();
+        for i in 0..n - 1 {
+            for j in 0..n - 1 {
+                let v = (i * n + j) as i32;
+                let w = v + n as i32;
+                if (i + j) % 97 == 0 {
+                    index.extend_from_slice(&[v, v, w, -1]); // degenerate
+                } else if (i + j) % 101 == 0 {
+                    index.extend_from_slice(&[v, 1 << 30, w, -2]); // out of range, odd end
+                } else if j % 2 == 0 {
+                    index.extend_from_slice(&[v, v + 1, w + 1, w, -1]); // a quad
+                } else {
+                    index.extend_from_slice(&[v, v + 1, w, -1, v + 1, w + 1, w, -1]);
+                }
+            }
+        }
+        index.extend_from_slice(&[0, 1, n as i32]); // a last face without -1
+        let faces = index.iter().filter(|&&i| i < 0).count() + 1;
+        let run = |threads: usize| {
+            let mut normals = vec![[0.0f32; 3]; faces];
+            let pass = face_pass_on(threads, &points, &index, true, true, &mut normals);
+            let key = (
+                pass.triangles,
+                pass.clean,
+                pass.separators,
+                pass.out_of_range,
+                pass.degenerate,
+                pass.lo.to_array().map(f32::to_bits),
+                pass.hi.to_array().map(f32::to_bits),
+            );
+            let bits: Vec<[u32; 3]> = normals.iter().map(|n| n.map(f32::to_bits)).collect();
+            (key, bits)
+        };
+        let one = run(1);
+        assert!(one.0.2.n > 0 && one.0.3.n > 0 && one.0.4.n > 0, "{:?}", one.0);
+        for threads in [2, 3, 7, 64] {
+            assert!(run(threads) == one, "{threads} threads differ from one");
+        }
     }
 }
