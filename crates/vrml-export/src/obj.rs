@@ -225,10 +225,10 @@ fn material_names(scene: &Scene, appearances: &[Appearance]) -> Vec<String> {
         .iter()
         .enumerate()
         .map(|(i, a)| {
-            let def = scene.node(a.node).def_name().or_else(|| {
-                a.material
-                    .and_then(|m| scene.node(m.node).def_name())
-            });
+            let def = scene
+                .node(a.node)
+                .def_name()
+                .or_else(|| a.material.and_then(|m| scene.node(m.node).def_name()));
             let base = def.map_or_else(|| format!("appearance{}", i + 1), clean);
             let mut name = base.clone();
             let mut k = 1;
@@ -251,7 +251,10 @@ fn write_mtl(
 ) -> Result<(), Error> {
     let mut text = Text::default();
     text.push("# VRML97 materials, written by wrl\n");
-    let used_unlit = tessellation.instances.iter().any(|i| i.appearance.is_none());
+    let used_unlit = tessellation
+        .instances
+        .iter()
+        .any(|i| i.appearance.is_none());
     if used_unlit {
         text.push("\nnewmtl unlit\nKa 0 0 0\nKd 1 1 1\nKs 0 0 0\nd 1\nillum 0\n");
     }
@@ -277,7 +280,11 @@ fn write_mtl(
         };
         match a.material {
             Some(m) => {
-                rgb(&mut text, "Ka", m.diffuse_color.map(|c| c * m.ambient_intensity));
+                rgb(
+                    &mut text,
+                    "Ka",
+                    m.diffuse_color.map(|c| c * m.ambient_intensity),
+                );
                 rgb(&mut text, "Kd", m.diffuse_color);
                 rgb(&mut text, "Ks", m.specular_color);
                 text.push("Ns ");

@@ -51,7 +51,9 @@ pub fn write_ply(
     while let Some(place) = places.next() {
         vertices += weld_of(&place).first.len() as u64;
         faces += count(place.mesh.triangles(), |&t| place.triangle(t).is_some());
-        edges += count(place.mesh.segments(), |&[a, b]| place.good(a) && place.good(b));
+        edges += count(place.mesh.segments(), |&[a, b]| {
+            place.good(a) && place.good(b)
+        });
     }
     if vertices > i32::MAX as u64 || faces > u32::MAX as u64 || edges > u32::MAX as u64 {
         return Err(Error::TooBig(format!(

@@ -23,8 +23,14 @@ struct Stl {
 }
 
 fn read_stl(bytes: &[u8]) -> Stl {
-    assert!(bytes.len() >= 84, "an STL has an 80-byte header and a count");
-    assert!(!bytes.starts_with(b"solid"), "binary STL must not look like ASCII STL");
+    assert!(
+        bytes.len() >= 84,
+        "an STL has an 80-byte header and a count"
+    );
+    assert!(
+        !bytes.starts_with(b"solid"),
+        "binary STL must not look like ASCII STL"
+    );
     let n = u32::from_le_bytes(bytes[80..84].try_into().unwrap()) as usize;
     assert_eq!(bytes.len(), 84 + 50 * n, "the count matches the facets");
     let f = |at: usize| f32::from_le_bytes(bytes[at..at + 4].try_into().unwrap());
@@ -58,9 +64,15 @@ fn assert_outward(stl: &Stl, centre: Vec3) {
         let [a, b, c] = *corners;
         let winding = (b - a).cross(c - a).normalize();
         assert!((normal.length() - 1.0).abs() < 1e-5, "unit normal {normal}");
-        assert!(normal.dot(winding) > 0.999, "normal {normal} vs winding {winding}");
+        assert!(
+            normal.dot(winding) > 0.999,
+            "normal {normal} vs winding {winding}"
+        );
         let mid = (a + b + c) / 3.0;
-        assert!(normal.dot(mid - centre) > 0.0, "facet at {mid} faces inward");
+        assert!(
+            normal.dot(mid - centre) > 0.0,
+            "facet at {mid} faces inward"
+        );
     }
 }
 
@@ -73,13 +85,17 @@ fn stl_box_has_12_outward_triangles_of_area_24_and_96_when_scaled() {
     assert!((total - 24.0).abs() < 1e-9, "{total}");
     assert_outward(&s, Vec3::ZERO);
 
-    let (s, _) = stl("Transform { translation 10 0 0 scale 2 2 2 children Shape { geometry Box {} } }");
+    let (s, _) =
+        stl("Transform { translation 10 0 0 scale 2 2 2 children Shape { geometry Box {} } }");
     assert_eq!(s.facets.len(), 12);
     let total: f64 = s.facets.iter().map(|f| area(&f.1)).sum();
     assert!((total - 96.0).abs() < 1e-9, "{total}");
     for (_, corners) in &s.facets {
         for p in corners {
-            assert!((p.x - 10.0).abs() == 2.0 && p.y.abs() == 2.0 && p.z.abs() == 2.0, "{p}");
+            assert!(
+                (p.x - 10.0).abs() == 2.0 && p.y.abs() == 2.0 && p.z.abs() == 2.0,
+                "{p}"
+            );
         }
     }
     assert_outward(&s, Vec3::new(10.0, 0.0, 0.0));
@@ -104,9 +120,8 @@ fn stl_mirrored_transform_keeps_triangles_counterclockwise_from_outside() {
 
 #[test]
 fn stl_use_in_two_places_writes_both() {
-    let (s, _) = stl(
-        "DEF B Shape { geometry Box {} } Transform { translation 5 0 0 children USE B }",
-    );
+    let (s, _) =
+        stl("DEF B Shape { geometry Box {} } Transform { translation 5 0 0 children USE B }");
     assert_eq!(s.facets.len(), 24);
     let total: f64 = s.facets.iter().map(|f| area(&f.1)).sum();
     assert!((total - 48.0).abs() < 1e-9);
@@ -124,9 +139,23 @@ fn stl_leaves_out_lines_points_and_infinite_places_with_warnings() {
     );
     assert_eq!(s.facets.len(), 12, "only the finite Box");
     let text: Vec<&str> = report.warnings.iter().map(|w| w.message.as_str()).collect();
-    assert!(text.iter().any(|m| m.contains("line segments: STL holds only triangles")), "{text:?}");
-    assert!(text.iter().any(|m| m.contains("points: STL holds only triangles")), "{text:?}");
-    assert!(text.iter().any(|m| m.starts_with("Shape: 8 of its 24 vertices are not finite") || m.contains("not finite")), "{text:?}");
+    assert!(
+        text.iter()
+            .any(|m| m.contains("line segments: STL holds only triangles")),
+        "{text:?}"
+    );
+    assert!(
+        text.iter()
+            .any(|m| m.contains("points: STL holds only triangles")),
+        "{text:?}"
+    );
+    assert!(
+        text.iter().any(
+            |m| m.starts_with("Shape: 8 of its 24 vertices are not finite")
+                || m.contains("not finite")
+        ),
+        "{text:?}"
+    );
     for (n, corners) in &s.facets {
         assert!(n.is_finite() && corners.iter().all(|p| p.is_finite()));
     }
@@ -134,7 +163,14 @@ fn stl_leaves_out_lines_points_and_infinite_places_with_warnings() {
     let (s, report) = stl("Transform { scale 1 0 1 children Shape { geometry Box {} } }");
     assert_eq!(s.facets.len(), 12);
     assert!(s.facets.iter().any(|f| f.0 == Vec3::ZERO));
-    assert!(report.warnings.iter().any(|w| w.message.contains("zero area")), "{:?}", report.warnings);
+    assert!(
+        report
+            .warnings
+            .iter()
+            .any(|w| w.message.contains("zero area")),
+        "{:?}",
+        report.warnings
+    );
 }
 
 // ---------------------------------------------------------------- PLY
@@ -198,7 +234,10 @@ fn read_ply(bytes: &[u8]) -> Ply {
     let vertices = (0..nv)
         .map(|_| {
             let b = take(15);
-            ([f(&b[0..4]), f(&b[4..8]), f(&b[8..12])], [b[12], b[13], b[14]])
+            (
+                [f(&b[0..4]), f(&b[4..8]), f(&b[8..12])],
+                [b[12], b[13], b[14]],
+            )
         })
         .collect();
     let faces: Vec<[u32; 3]> = (0..nf)
@@ -239,11 +278,9 @@ fn ply_area(p: &Ply) -> f64 {
 
 #[test]
 fn ply_box_is_8_shared_vertices_and_12_faces_in_the_material_colour() {
-    let (p, report) = ply(
-        "Transform { scale 2 2 2 children Shape {
+    let (p, report) = ply("Transform { scale 2 2 2 children Shape {
            appearance Appearance { material Material { diffuseColor 1 0.5 0 } }
-           geometry Box {} } }",
-    );
+           geometry Box {} } }");
     assert!(report.warnings.is_empty(), "{:?}", report.warnings);
     assert_eq!(p.vertices.len(), 8, "corners welded: the Box is closed");
     assert_eq!(p.faces.len(), 12);
@@ -291,17 +328,18 @@ fn ply_per_vertex_and_per_face_colours_come_from_the_color_node() {
     }
 
     // Per face: two triangles of different colours split the shared edge's points.
-    let (p, _) = ply(
-        "Shape { geometry IndexedFaceSet {
+    let (p, _) = ply("Shape { geometry IndexedFaceSet {
              coord Coordinate { point [0 0 0, 1 0 0, 1 1 0, 0 1 0] }
              coordIndex [0 1 2 -1 0 2 3 -1]
-             colorPerVertex FALSE color Color { color [1 0 0, 0 1 0] } } }",
-    );
+             colorPerVertex FALSE color Color { color [1 0 0, 0 1 0] } } }");
     assert_eq!(p.faces.len(), 2);
     assert_eq!(p.vertices.len(), 6, "0 and 2 once per colour");
     for t in &p.faces {
         let colours: Vec<[u8; 3]> = t.iter().map(|&v| p.vertices[v as usize].1).collect();
-        assert!(colours.iter().all(|c| *c == colours[0]), "one colour per face");
+        assert!(
+            colours.iter().all(|c| *c == colours[0]),
+            "one colour per face"
+        );
     }
 }
 
@@ -317,7 +355,11 @@ fn ply_use_in_two_places_lines_and_a_texture_warning() {
     assert_eq!(p.vertices.len(), 8 + 8 + 2);
     assert_eq!(p.edges.len(), 1);
     let [a, b] = p.edges[0];
-    assert_eq!(p.vertices[a as usize], ([0.0; 3], [0, 255, 0]), "lines take emissiveColor");
+    assert_eq!(
+        p.vertices[a as usize],
+        ([0.0; 3], [0, 255, 0]),
+        "lines take emissiveColor"
+    );
     assert_eq!(p.vertices[b as usize].0, [0.0, 3.0, 0.0]);
     assert!((ply_area(&p) - 48.0).abs() < 1e-9);
     let textures: Vec<_> = report
@@ -325,7 +367,12 @@ fn ply_use_in_two_places_lines_and_a_texture_warning() {
         .iter()
         .filter(|w| w.message.contains("do not carry the texture"))
         .collect();
-    assert_eq!(textures.len(), 1, "once per Appearance: {:?}", report.warnings);
+    assert_eq!(
+        textures.len(),
+        1,
+        "once per Appearance: {:?}",
+        report.warnings
+    );
 }
 
 // ---------------------------------------------------------------- OBJ
@@ -358,7 +405,11 @@ fn read_obj(text: &str) -> (String, Vec<Object>) {
                 name: rest.join(" "),
                 ..Object::default()
             }),
-            "g" => assert_eq!(rest.join(" "), objects.last().unwrap().name, "g names its o"),
+            "g" => assert_eq!(
+                rest.join(" "),
+                objects.last().unwrap().name,
+                "g names its o"
+            ),
             "usemtl" => objects.last_mut().unwrap().material = rest.join(" "),
             "v" => {
                 assert!(rest.len() == 3 || rest.len() == 6, "{line}");
@@ -371,7 +422,10 @@ fn read_obj(text: &str) -> (String, Vec<Object>) {
                 let o = objects.last_mut().unwrap();
                 let corner = |w: &str| -> (usize, Option<usize>, Option<usize>) {
                     let mut parts = w.split('/');
-                    let i = |s: Option<&str>| s.filter(|s| !s.is_empty()).map(|s| s.parse::<usize>().unwrap() - 1);
+                    let i = |s: Option<&str>| {
+                        s.filter(|s| !s.is_empty())
+                            .map(|s| s.parse::<usize>().unwrap() - 1)
+                    };
                     (i(parts.next()).unwrap(), i(parts.next()), i(parts.next()))
                 };
                 let c: Vec<_> = rest.iter().map(|w| corner(w)).collect();
@@ -419,13 +473,16 @@ fn material<'m>(mtl: &'m str, name: &str) -> Vec<&'m str> {
     let start = mtl
         .find(&format!("newmtl {name}\n"))
         .unwrap_or_else(|| panic!("no material {name} in\n{mtl}"));
-    mtl[start..].lines().skip(1).take_while(|l| !l.is_empty() && !l.starts_with("newmtl")).collect()
+    mtl[start..]
+        .lines()
+        .skip(1)
+        .take_while(|l| !l.is_empty() && !l.starts_with("newmtl"))
+        .collect()
 }
 
 #[test]
 fn obj_groups_per_place_named_by_def_with_materials_per_appearance() {
-    let (mtllib, objects, mtl, report) = obj(
-        "DEF Car Transform { children [
+    let (mtllib, objects, mtl, report) = obj("DEF Car Transform { children [
            DEF Body Shape {
              appearance DEF Red Appearance { material Material {
                diffuseColor 1 0 0 ambientIntensity 0.5 specularColor 0.25 0.25 0.25
@@ -436,8 +493,7 @@ fn obj_groups_per_place_named_by_def_with_materials_per_appearance() {
              geometry Box {} } }
            Transform { translation -5 0 0 children USE Tyre }
          ] }
-         Shape { geometry Box {} }",
-    );
+         Shape { geometry Box {} }");
     assert!(report.warnings.is_empty(), "{:?}", report.warnings);
     assert_eq!(mtllib, "out.mtl");
     let names: Vec<&str> = objects.iter().map(|o| o.name.as_str()).collect();
@@ -452,8 +508,20 @@ fn obj_groups_per_place_named_by_def_with_materials_per_appearance() {
         assert!((got - want).abs() < 1e-9, "{areas:?}");
     }
     // World space: the wheel at x = 5 ± 2, the USE (unscaled) at x = -5 ± 1.
-    assert!(objects[1].triangles.iter().flatten().all(|p| (p.x - 5.0).abs() == 2.0));
-    assert!(objects[2].triangles.iter().flatten().all(|p| (p.x + 5.0).abs() == 1.0));
+    assert!(
+        objects[1]
+            .triangles
+            .iter()
+            .flatten()
+            .all(|p| (p.x - 5.0).abs() == 2.0)
+    );
+    assert!(
+        objects[2]
+            .triangles
+            .iter()
+            .flatten()
+            .all(|p| (p.x + 5.0).abs() == 1.0)
+    );
     // Normals are unit and agree with the winding (counterclockwise from the front).
     for o in &objects {
         assert_eq!(o.normals.len(), o.triangles.len());
@@ -466,10 +534,21 @@ fn obj_groups_per_place_named_by_def_with_materials_per_appearance() {
     }
     assert_eq!(
         material(&mtl, "Red"),
-        ["Ka 0.5 0 0", "Kd 1 0 0", "Ks 0.25 0.25 0.25", "Ns 64", "d 0.75", "Ke 0 0 0.5", "illum 2"]
+        [
+            "Ka 0.5 0 0",
+            "Kd 1 0 0",
+            "Ks 0.25 0.25 0.25",
+            "Ns 64",
+            "d 0.75",
+            "Ke 0 0 0.5",
+            "illum 2"
+        ]
     );
     assert_eq!(material(&mtl, "Rubber")[1], "Kd 0 0 0");
-    assert_eq!(material(&mtl, "unlit"), ["Ka 0 0 0", "Kd 1 1 1", "Ks 0 0 0", "d 1", "illum 0"]);
+    assert_eq!(
+        material(&mtl, "unlit"),
+        ["Ka 0 0 0", "Kd 1 1 1", "Ks 0 0 0", "d 1", "illum 0"]
+    );
 }
 
 #[test]
@@ -491,7 +570,10 @@ fn obj_lines_points_colours_and_texture_coordinates() {
     s.sort_by(f32::total_cmp);
     assert_eq!(s, [0.5, 1.5, 1.5]);
     assert!(
-        report.warnings.iter().any(|w| w.message.contains("PixelTexture")),
+        report
+            .warnings
+            .iter()
+            .any(|w| w.message.contains("PixelTexture")),
         "{:?}",
         report.warnings
     );
@@ -502,7 +584,18 @@ fn obj_lines_points_colours_and_texture_coordinates() {
            color Color { color [1 0 0, 0 1 0, 0 0 1] } } }",
     );
     let (mut o, mut m) = (Vec::new(), Vec::new());
-    write_obj(&scene, &t, &Options::default(), &mut o, Mtl { name: "x.mtl", folder: "", out: &mut m }).unwrap();
+    write_obj(
+        &scene,
+        &t,
+        &Options::default(),
+        &mut o,
+        Mtl {
+            name: "x.mtl",
+            folder: "",
+            out: &mut m,
+        },
+    )
+    .unwrap();
     let text = String::from_utf8(o).unwrap();
     let vs: Vec<&str> = text.lines().filter(|l| l.starts_with("v ")).collect();
     assert_eq!(vs, ["v 0 0 0 1 0 0", "v 1 0 0 0 1 0", "v 1 1 0 0 0 1"]);
@@ -531,15 +624,33 @@ fn obj_map_kd_is_the_loaded_texture_relative_to_the_output_folder() {
     );
     let (mut o, mut m) = (Vec::new(), Vec::new());
     let folder = out_dir.to_string_lossy().into_owned();
-    let report = write_obj(&scene, &t, &options, &mut o, Mtl { name: "x.mtl", folder: &folder, out: &mut m }).unwrap();
+    let report = write_obj(
+        &scene,
+        &t,
+        &options,
+        &mut o,
+        Mtl {
+            name: "x.mtl",
+            folder: &folder,
+            out: &mut m,
+        },
+    )
+    .unwrap();
     let mtl = String::from_utf8(m).unwrap();
     assert!(
         material(&mtl, "Brick").contains(&"map_Kd -clamp on ../scene/tex/brick.png"),
         "{mtl}"
     );
-    assert!(!material(&mtl, "Lost").iter().any(|l| l.starts_with("map_Kd")));
     assert!(
-        report.warnings.iter().any(|w| w.message.contains("nowhere.png")),
+        !material(&mtl, "Lost")
+            .iter()
+            .any(|l| l.starts_with("map_Kd"))
+    );
+    assert!(
+        report
+            .warnings
+            .iter()
+            .any(|w| w.message.contains("nowhere.png")),
         "{:?}",
         report.warnings
     );

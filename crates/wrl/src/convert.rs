@@ -107,27 +107,23 @@ pub fn run(args: &Args) -> Outcome {
         Ok(input) => input,
         Err(outcome) => return outcome,
     };
-    memtrace("read");
     let (document, found) = match input.parse(&options, &mut reporter) {
         Ok(parsed) => parsed,
         Err(outcome) => return outcome,
     };
     let main = (input.name.as_str(), input.text.as_str());
-    memtrace("parsed");
     if let Format::Mesh(mesh) = format {
-        let (resolved, inlined) =
-            match resolve_world(&input, &document, &args.resolve, &options) {
-                Ok(world) => world,
-                Err(e) => {
-                    let all = found.iter().chain(&e.errors).chain(&e.warnings);
-                    reporter.report(main, &e.sources, all);
-                    return Outcome::Errors;
-                }
-            };
+        let (resolved, inlined) = match resolve_world(&input, &document, &args.resolve, &options) {
+            Ok(world) => world,
+            Err(e) => {
+                let all = found.iter().chain(&e.errors).chain(&e.warnings);
+                reporter.report(main, &e.sources, all);
+                return Outcome::Errors;
+            }
+        };
         // The syntax tree has done its work: the scene owns everything the writers need, and a
         // big mesh's tree is worth freeing before the meshes are built.
         drop(document);
-        memtrace("resolved, document dropped");
         let all = found.iter().chain(&resolved.warnings).chain(&inlined);
         reporter.report(main, &resolved.sources, all);
         if inlined.iter().any(|d| d.is_error()) {
@@ -240,7 +236,6 @@ fn write_mesh(
             return Outcome::Errors;
         }
     };
-    memtrace("tessellated");
     let mut tessellation = tessellation;
     warnings.append(&mut tessellation.warnings);
     let loader = loader(input, &args.resolve);
@@ -287,7 +282,6 @@ fn write_mesh(
             Err(e) => Err(std::io::Error::other(e.to_string())),
         }
     });
-    memtrace("written");
     drop(tessellation);
     warnings.append(&mut report.warnings);
     show(reporter, &warnings);
@@ -319,12 +313,4 @@ fn output_folder(output: &str) -> String {
     std::fs::canonicalize(folder)
         .map(|p| p.to_string_lossy().into_owned())
         .unwrap_or_default()
-}
-
-fn memtrace(stage: &str) {
-    if std::env::var_os("WRL_MEMTRACE").is_some() {
-        let s = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
-        let f: Vec<&str> = s.lines().filter(|l| l.starts_with("VmRSS") || l.starts_with("VmHWM")).collect();
-        eprintln!("memtrace {stage}: {f:?}");
-    }
 }

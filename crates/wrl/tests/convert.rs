@@ -68,7 +68,12 @@ fn read_stl(path: &Path) -> Vec<(V, [V; 3])> {
     let bytes = std::fs::read(path).expect("STL written");
     assert!(bytes.len() >= 84 && !bytes.starts_with(b"solid"));
     let n = u32::from_le_bytes(bytes[80..84].try_into().unwrap()) as usize;
-    assert_eq!(bytes.len(), 84 + 50 * n, "{}: count and size agree", path.display());
+    assert_eq!(
+        bytes.len(),
+        84 + 50 * n,
+        "{}: count and size agree",
+        path.display()
+    );
     let f = |at: usize| f32::from_le_bytes(bytes[at..at + 4].try_into().unwrap()) as f64;
     let v = |at: usize| [f(at), f(at + 4), f(at + 8)];
     (0..n)
@@ -82,7 +87,11 @@ fn read_stl(path: &Path) -> Vec<(V, [V; 3])> {
 /// A binary PLY's vertex count, face count and first vertex colour (header checked loosely).
 fn read_ply(path: &Path) -> (usize, usize, Vec<[u8; 3]>) {
     let bytes = std::fs::read(path).expect("PLY written");
-    let end = bytes.windows(11).position(|w| w == b"end_header\n").expect("header") + 11;
+    let end = bytes
+        .windows(11)
+        .position(|w| w == b"end_header\n")
+        .expect("header")
+        + 11;
     let header = std::str::from_utf8(&bytes[..end]).unwrap();
     assert!(header.starts_with("ply\nformat binary_little_endian 1.0\n"));
     let count = |element: &str| {
@@ -105,7 +114,8 @@ fn read_ply(path: &Path) -> (usize, usize, Vec<[u8; 3]>) {
 /// An OBJ's `mtllib`, triangles (corners resolved) and object names.
 fn read_obj(path: &Path) -> (String, Vec<[V; 3]>, Vec<String>) {
     let text = std::fs::read_to_string(path).expect("OBJ written");
-    let (mut v, mut triangles, mut names, mut mtllib) = (Vec::new(), Vec::new(), Vec::new(), String::new());
+    let (mut v, mut triangles, mut names, mut mtllib) =
+        (Vec::new(), Vec::new(), Vec::new(), String::new());
     for line in text.lines() {
         let words: Vec<&str> = line.split_whitespace().collect();
         match words.first().copied() {
@@ -139,7 +149,10 @@ fn stl_of_a_box_has_12_triangles_area_24_and_96_under_scale_2() {
     let dir = folder("stl-box");
     for (body, want) in [
         ("Shape { geometry Box {} }", 24.0),
-        ("Transform { scale 2 2 2 children Shape { geometry Box {} } }", 96.0),
+        (
+            "Transform { scale 2 2 2 children Shape { geometry Box {} } }",
+            96.0,
+        ),
     ] {
         let input = write_scene(&dir, "box.wrl", body);
         let out = dir.join("box.stl");
@@ -227,7 +240,11 @@ fn ply_keeps_per_vertex_colours_and_stl_reads_inline_worlds() {
     let out = dir.join("main.ply");
     convert(&input, &out, &[]);
     let (nv, nf, colours) = read_ply(&out);
-    assert_eq!((nv, nf), (3 + 8, 1 + 12), "the Inline's Box is in the world");
+    assert_eq!(
+        (nv, nf),
+        (3 + 8, 1 + 12),
+        "the Inline's Box is in the world"
+    );
     assert_eq!(&colours[..3], &[[255, 0, 0], [0, 255, 0], [0, 0, 255]]);
     assert!(colours[3..].iter().all(|c| *c == [255; 3]), "unlit: white");
     let out = dir.join("main.stl");
@@ -245,13 +262,18 @@ fn segments_and_warnings_go_through_as_in_stats() {
          Shape { geometry IndexedFaceSet { coord Coordinate { point [0 0 0, 1 0 0] } coordIndex [0 1 5 -1] } }
          Shape { geometry PointSet { coord Coordinate { point [0 0 0] } } }",
     );
-    let want = stats(&input, &["--segments", "8"])["triangles"].as_u64().unwrap();
+    let want = stats(&input, &["--segments", "8"])["triangles"]
+        .as_u64()
+        .unwrap();
     let out = dir.join("w.stl");
     let run = convert(&input, &out, &["--segments", "8"]);
     assert_eq!(read_stl(&out).len() as u64, want);
     let err = stderr(&run);
     // The tessellation's warning (a face past the points) and the writer's (points in STL).
-    assert!(err.contains("coordIndex") && err.contains("warning"), "{err}");
+    assert!(
+        err.contains("coordIndex") && err.contains("warning"),
+        "{err}"
+    );
     assert!(err.contains("STL holds only triangles"), "{err}");
 }
 
@@ -262,10 +284,18 @@ fn usage_errors_for_mesh_formats() {
     let out = dir.join("a.stl").to_string_lossy().into_owned();
     let run = wrl(&["convert", "--expand", &input, "-o", &out]);
     assert_eq!(run.status.code(), Some(2));
-    assert!(stderr(&run).contains("--expand is for X3D"), "{}", stderr(&run));
+    assert!(
+        stderr(&run).contains("--expand is for X3D"),
+        "{}",
+        stderr(&run)
+    );
     let run = wrl(&["convert", &input, "-o", "a.dae"]);
     assert_eq!(run.status.code(), Some(2));
-    assert!(stderr(&run).contains(".glb, .gltf, .obj, .stl, .ply"), "{}", stderr(&run));
+    assert!(
+        stderr(&run).contains(".glb, .gltf, .obj, .stl, .ply"),
+        "{}",
+        stderr(&run)
+    );
     // A file with errors is not converted, and nothing is written.
     let bad = write_scene(&dir, "bad.wrl", "Shape { geometry Box { size 1 } }");
     let out = dir.join("bad.obj");
@@ -280,7 +310,11 @@ fn glb_and_gltf_are_written() {
     let dir = folder("gltf");
     let input = write_scene(&dir, "a.wrl", "Shape { geometry Box {} }");
     convert(&input, &dir.join("a.glb"), &[]);
-    assert!(std::fs::read(dir.join("a.glb")).unwrap().starts_with(b"glTF"));
+    assert!(
+        std::fs::read(dir.join("a.glb"))
+            .unwrap()
+            .starts_with(b"glTF")
+    );
     convert(&input, &dir.join("a.gltf"), &[]);
     let json: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("a.gltf")).unwrap()).unwrap();
@@ -319,22 +353,36 @@ fn corpus_stl_agrees_with_stats_and_ply_obj_convert() {
             let out = dir.join("refused.stl");
             let c = wrl(&["convert", &input, "-o", &out.to_string_lossy()]);
             if c.status.code() != run.status.code() {
-                failures.push(format!("{path}: stats exits {:?}, convert {:?}", run.status.code(), c.status.code()));
+                failures.push(format!(
+                    "{path}: stats exits {:?}, convert {:?}",
+                    run.status.code(),
+                    c.status.code()
+                ));
             }
             continue;
         }
         let s: serde_json::Value = serde_json::from_slice(&run.stdout).expect("JSON");
-        let (want_t, want_a) = (s["triangles"].as_u64().unwrap(), s["area"].as_f64().unwrap());
+        let (want_t, want_a) = (
+            s["triangles"].as_u64().unwrap(),
+            s["area"].as_f64().unwrap(),
+        );
         let out = dir.join("x.stl");
         let c = wrl(&["convert", &input, "-o", &out.to_string_lossy()]);
         if c.status.code() != Some(0) {
-            failures.push(format!("{path}: convert to STL exits {:?}: {}", c.status.code(), stderr(&c)));
+            failures.push(format!(
+                "{path}: convert to STL exits {:?}: {}",
+                c.status.code(),
+                stderr(&c)
+            ));
             continue;
         }
         let facets = read_stl(&out);
         let got_a: f64 = facets.iter().map(|f| area(f.1)).sum();
         if facets.len() as u64 != want_t {
-            failures.push(format!("{path}: STL has {} triangles, stats {want_t}", facets.len()));
+            failures.push(format!(
+                "{path}: STL has {} triangles, stats {want_t}",
+                facets.len()
+            ));
         }
         if (got_a - want_a).abs() > 1e-3 * want_a.abs().max(1e-9) {
             failures.push(format!("{path}: STL area {got_a}, stats {want_a}"));
@@ -343,7 +391,10 @@ fn corpus_stl_agrees_with_stats_and_ply_obj_convert() {
             let out = dir.join(format!("x.{ext}"));
             let c = wrl(&["convert", &input, "-o", &out.to_string_lossy()]);
             if c.status.code() != Some(0) {
-                failures.push(format!("{path}: convert to {ext} exits {:?}", c.status.code()));
+                failures.push(format!(
+                    "{path}: convert to {ext} exits {:?}",
+                    c.status.code()
+                ));
             }
         }
         let (_, nf, _) = read_ply(&dir.join("x.ply"));

@@ -250,7 +250,10 @@ impl Kept<'_> {
             }
             if self.clean {
                 visit(f, &self.index[start..end]);
-            } else if matches!(corners(self.points, self.index, start, end, &mut ks), Face::Ok) {
+            } else if matches!(
+                corners(self.points, self.index, start, end, &mut ks),
+                Face::Ok
+            ) {
                 buf.clear();
                 buf.extend(ks.iter().map(|&k| self.index[k as usize]));
                 visit(f, buf);
@@ -715,7 +718,7 @@ mod tests {
     /// with bad faces (out of range, degenerate, separators below -1) spread over the runs.
     #[test]
     fn face_pass_is_the_same_on_any_number_of_threads() {
-        let n = 200;
+        let n: i32 = 200;
         let mut points = Vec::new();
         let mut seed = 12345u32;
         let mut next = || {
@@ -730,8 +733,8 @@ mod tests {
         let mut index = Vec::new();
         for i in 0..n - 1 {
             for j in 0..n - 1 {
-                let v = (i * n + j) as i32;
-                let w = v + n as i32;
+                let v = i * n + j;
+                let w = v + n;
                 if (i + j) % 97 == 0 {
                     index.extend_from_slice(&[v, v, w, -1]); // degenerate
                 } else if (i + j) % 101 == 0 {
@@ -743,7 +746,7 @@ mod tests {
                 }
             }
         }
-        index.extend_from_slice(&[0, 1, n as i32]); // a last face without -1
+        index.extend_from_slice(&[0, 1, n]); // a last face without -1
         let faces = index.iter().filter(|&&i| i < 0).count() + 1;
         let run = |threads: usize| {
             let mut normals = vec![[0.0f32; 3]; faces];
@@ -761,7 +764,11 @@ mod tests {
             (key, bits)
         };
         let one = run(1);
-        assert!(one.0.2.n > 0 && one.0.3.n > 0 && one.0.4.n > 0, "{:?}", one.0);
+        assert!(
+            one.0.2.n > 0 && one.0.3.n > 0 && one.0.4.n > 0,
+            "{:?}",
+            one.0
+        );
         for threads in [2, 3, 7, 64] {
             assert!(run(threads) == one, "{threads} threads differ from one");
         }
