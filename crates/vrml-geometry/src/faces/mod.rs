@@ -15,7 +15,7 @@ pub(crate) mod weld;
 
 use crate::mesh::Vertices;
 use glam::{DVec3, Vec3};
-use smooth::{Gather, Smoothing};
+use smooth::Smoothing;
 use weld::Weld;
 
 #[derive(Clone, Copy)]
@@ -350,26 +350,6 @@ fn build(
     if triangles > limits.triangles {
         return Err(TooMany(triangles));
     }
-    // Per point, the sum of its faces' normals, for creaseAngle smoothing: in face order, on
-    // one thread, so that the sums are the same bit for bit whatever the number of threads.
-    let smooth = Smoothing::wanted(p);
-    let mut gather = smooth.then(|| Gather::new(points.len(), p.crease_angle));
-    if let Some(g) = &mut gather {
-        let kept = Kept {
-            points: points.len(),
-            index,
-            face_normals: &face_normals,
-            clean,
-        };
-        let mut buf = Vec::new();
-        kept.each_points(&mut buf, |f, vs| {
-            let n = Vec3::from(face_normals[f]);
-            for &v in vs {
-                g.add(v as usize, n);
-            }
-        });
-    }
-
     // Pass 2: what smoothing needs (nothing for flat shading or given normals).
     let kept = Kept {
         points: points.len(),
@@ -377,7 +357,7 @@ fn build(
         face_normals: &face_normals,
         clean,
     };
-    let smoothing = gather.map(|g| Smoothing::new(p, &kept, g, limits.smoothing_work));
+    let smoothing = Smoothing::wanted(p).then(|| Smoothing::new(p, &kept, limits.smoothing_work));
 
     let box_axes = box_mapping(lo, hi);
 

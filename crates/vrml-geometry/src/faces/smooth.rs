@@ -4,81 +4,39 @@
 //!
 //! Cost: where all the faces around a vertex lie within half the crease angle of their mean,
 //! every pair is closer than the crease angle (triangle inequality on the sphere), so every
-//! corner there takes the mean: that needs only the per-point sum of face normals and one pass
-//! to check, and it is the usual case on smooth surfaces. The other vertices (on creases) get
-//! rows listing their faces, and their corners compare pairs, within a work limit; beyond it a
-//! corner keeps its face normal and is counted.
+//! corner there takes the mean, and it is the usual case on smooth surfaces. The other vertices
+//! (on creases) have their corners compare pairs, within a work limit; beyond it a corner keeps
+//! its face normal and is counted.
+//!
+//! The faces around each point are listed once (two passes over the corners: count, then
+//! fill, in face order); everything after that is per point, so it is split across threads
+//! by ranges of points, and each point's sums are made in face order whatever the split: the
+//! same bits on any number of threads.
 
 use super::{Count, Kept, Polygons};
 use glam::Vec3;
 
-const NONE: u32 = u32::MAX;
-
 pub(crate) struct Smoothing {
     /// cos(creaseAngle).
     cos: f32,
-    /// Per point: the mean of its faces' normals, or its row of faces.
+    /// Per point: the mean of its faces' normals, or (row) its corners compare pairs.
     per_point: Vec<PointNormal>,
-    /// Faces of row r: `faces[offsets[r]..offsets[r + 1]]`.
+    /// Faces around point v: `faces[offsets[v]..offsets[v + 1]]`, in face order.
     offsets: Vec<u32>,
     faces: Vec<u32>,
     /// Pair comparisons still allowed.
     pub work_left: usize,
 }
 
-/// What pass 1 gathers per point for smoothing: the sum of its faces' normals, how many there
-/// are, the first one, and whether any is more than half the crease angle from the first. When
-/// none is, every pair of faces there is closer than the crease angle (both within half of it
-/// from the first), so all its corners take the normalised sum. One record per point, so that
-/// a corner costs one memory access.
-pub(crate) struct Gather {
-    half_cos: f32,
-    all: bool,
-    points: Vec<Gathered>,
-}
-
-#[derive(Clone, Copy, Default)]
-struct Gathered {
-    sum: [f32; 3],
-    first: [f32; 3],
-    /// Faces using the point; the high bit: one is too far from the first.
-    degree: u32,
-}
-
-const OUTSIDE: u32 = 1 << 31;
-
-impl Gather {
-    /// For `points` points and creaseAngle `crease` (> 0).
-    pub fn new(points: usize, crease: f32) -> Gather {
-        Gather {
-            half_cos: (crease * 0.5).cos(),
-            // At or beyond π every pair is smoothed.
-            all: crease >= std::f32::consts::PI,
-            points: vec![Gathered::default(); points],
-        }
-    }
-
-    /// Face normal `n` at point `v`.
-    #[inline]
-    pub fn add(&mut self, v: usize, n: Vec3) {
-        let g = &mut self.points[v];
-        if g.degree == 0 {
-            g.first = n.into();
-        } else if !self.all && n.dot(Vec3::from(g.first)) <= self.half_cos {
-            g.degree |= OUTSIDE;
-        }
-        g.sum = (Vec3::from(g.sum) + n).into();
-        g.degree += 1;
-    }
-}
-
-/// Per point, after pass 1: the normal all its corners take, or (zero) the row of faces its
-/// corners compare.
+/// Per point: the normal all its corners take, or (`row`) none: its corners compare pairs.
 #[derive(Clone, Copy)]
 struct PointNormal {
     mean: [f32; 3],
-    row: u32,
+    row: bool,
 }
+
+/// Below this many points, the per-point work stays on the calling thread.
+const PARALLEL_MIN: usize = 1 << 15;
 
 impl Smoothing {
     /// Whether `p` smooths at all (creaseAngle > 0; 0 is flat: every corner its face normal).
@@ -86,74 +44,67 @@ impl Smoothing {
         p.normal.is_none() && p.crease_angle > 0.0
     }
 
-    /// Smoothing of the kept faces from what pass 1 gathered: rows of faces (one more pass) only
-    /// for the points whose faces spread too far to share the mean.
-    pub fn new(p: &Polygons, kept: &Kept, gather: Gather, work: usize) -> Smoothing {
-        // Candidates: points whose faces the first-normal test of pass 1 could not clear.
-        const CANDIDATE: u32 = NONE - 1;
-        let mut candidates = 0usize;
-        let mut per_point: Vec<PointNormal> = gather
-            .points
-            .iter()
-            .map(|g| {
-                let degree = g.degree & !OUTSIDE;
-                let mean = Vec3::from(g.sum).normalize_or_zero();
-                let clear = g.degree & OUTSIDE == 0 && mean != Vec3::ZERO || degree == 0;
-                candidates += usize::from(!clear);
-                PointNormal {
-                    mean: mean.into(),
-                    row: if clear { NONE } else { CANDIDATE },
-                }
-            })
-            .collect();
-        let mut ks = Vec::with_capacity(16);
-        // The first-normal test is conservative: a candidate whose faces all lie within half
-        // the crease angle of their mean takes the mean after all. One pass over the corners
-        // finds the others (on creases); only they get rows of faces and compare pairs.
-        const ROW: u32 = NONE - 2;
-        if candidates > 0 {
-            let half_cos = (p.crease_angle * 0.5).cos();
-            kept.each_points(&mut ks, |f, vs| {
-                let n_f = Vec3::from(kept.face_normals[f]);
-                for &v in vs {
-                    let q = &mut per_point[v as usize];
-                    if q.row == CANDIDATE {
-                        let mean = Vec3::from(q.mean);
-                        if mean == Vec3::ZERO || n_f.dot(mean) <= half_cos {
-                            q.row = ROW;
-                        }
-                    }
-                }
-            });
-        }
-        let mut offsets = vec![0u32];
-        for (q, g) in per_point.iter_mut().zip(&gather.points) {
-            match q.row {
-                CANDIDATE => q.row = NONE,
-                ROW => {
-                    q.row = (offsets.len() - 1) as u32;
-                    q.mean = [0.0; 3];
-                    offsets.push(offsets[offsets.len() - 1] + (g.degree & !OUTSIDE));
-                }
-                _ => {}
+    /// Smoothing of the kept faces: the faces around every point, then per point its mean or
+    /// the mark that its corners compare pairs.
+    pub fn new(p: &Polygons, kept: &Kept, work: usize) -> Smoothing {
+        let points = kept.points;
+        let mut buf = Vec::new();
+        let mut offsets = vec![0u32; points + 1];
+        kept.each_points(&mut buf, |_, vs| {
+            for &v in vs {
+                offsets[v as usize + 1] += 1;
             }
+        });
+        for v in 0..points {
+            offsets[v + 1] += offsets[v];
         }
-        let rows = offsets.len() - 1;
-        let mut faces = Vec::new();
-        if rows > 0 {
-            let mut fill = offsets[..rows].to_vec();
-            faces = vec![0u32; offsets[rows] as usize];
-            kept.each_points(&mut ks, |f, vs| {
-                for &v in vs {
-                    let r = per_point[v as usize].row;
-                    if r != NONE {
-                        faces[fill[r as usize] as usize] = f as u32;
-                        fill[r as usize] += 1;
+        let mut faces = vec![0u32; offsets[points] as usize];
+        let mut fill = offsets[..points].to_vec();
+        kept.each_points(&mut buf, |f, vs| {
+            for &v in vs {
+                let at = &mut fill[v as usize];
+                faces[*at as usize] = f as u32;
+                *at += 1;
+            }
+        });
+        drop(fill);
+
+        let test = PointTest {
+            half_cos: (p.crease_angle * 0.5).cos(),
+            // At or beyond π every pair is smoothed.
+            all: p.crease_angle >= std::f32::consts::PI,
+            offsets: &offsets,
+            faces: &faces,
+            face_normals: kept.face_normals,
+        };
+        let mut per_point = vec![
+            PointNormal {
+                mean: [0.0; 3],
+                row: false,
+            };
+            points
+        ];
+        let threads = if points < PARALLEL_MIN {
+            1
+        } else {
+            std::thread::available_parallelism().map_or(1, |n| n.get().min(8))
+        };
+        let chunk = points.div_ceil(threads).max(1);
+        std::thread::scope(|scope| {
+            for (c, part) in per_point.chunks_mut(chunk).enumerate() {
+                let test = &test;
+                let mut work = move || {
+                    for (i, q) in part.iter_mut().enumerate() {
+                        *q = test.point(c * chunk + i);
                     }
+                };
+                if threads == 1 {
+                    work();
+                } else {
+                    scope.spawn(work);
                 }
-            });
-        }
-        drop(gather);
+            }
+        });
         Smoothing {
             cos: p.crease_angle.cos(),
             per_point,
@@ -167,7 +118,7 @@ impl Smoothing {
     #[inline]
     pub fn shared(&self, v: usize) -> Option<[f32; 3]> {
         let PointNormal { mean, row } = self.per_point[v];
-        (row == NONE).then_some(mean)
+        (!row).then_some(mean)
     }
 
     /// The normal of corner (face `f`, vertex `v`), `n_f` being f's normal.
@@ -182,11 +133,10 @@ impl Smoothing {
         skipped: &mut Count,
     ) -> Vec3 {
         let PointNormal { mean, row } = self.per_point[v];
-        if row == NONE {
+        if !row {
             return Vec3::from(mean);
         }
-        let r = row as usize;
-        let around = &self.faces[self.offsets[r] as usize..self.offsets[r + 1] as usize];
+        let around = &self.faces[self.offsets[v] as usize..self.offsets[v + 1] as usize];
         if around.len() > *work {
             skipped.add(f, v as i64);
             return n_f;
@@ -201,5 +151,51 @@ impl Smoothing {
             }
         }
         sum.try_normalize().unwrap_or(n_f)
+    }
+}
+
+/// What decides, per point, between the mean and comparing pairs.
+struct PointTest<'a> {
+    half_cos: f32,
+    all: bool,
+    offsets: &'a [u32],
+    faces: &'a [u32],
+    face_normals: &'a [[f32; 3]],
+}
+
+impl PointTest<'_> {
+    /// Point `v`: the mean of its faces' normals when every face lies within half the crease
+    /// angle of the first one (then every pair is within the crease angle) or of the mean;
+    /// otherwise a row. A point no face uses has the zero mean (never asked for).
+    fn point(&self, v: usize) -> PointNormal {
+        let around = &self.faces[self.offsets[v] as usize..self.offsets[v + 1] as usize];
+        let normal = |f: u32| Vec3::from(self.face_normals[f as usize]);
+        let Some((&first, rest)) = around.split_first() else {
+            return PointNormal {
+                mean: [0.0; 3],
+                row: false,
+            };
+        };
+        let first = normal(first);
+        // From zero, in face order, as a running sum would be (-0 + -0 stays -0; 0 + -0 is 0).
+        let mut sum = Vec3::ZERO + first;
+        let mut outside = false;
+        for &f in rest {
+            let n = normal(f);
+            outside |= !self.all && n.dot(first) <= self.half_cos;
+            sum += n;
+        }
+        let mean = sum.normalize_or_zero();
+        let row = if mean == Vec3::ZERO {
+            true
+        } else if outside {
+            around.iter().any(|&f| normal(f).dot(mean) <= self.half_cos)
+        } else {
+            false
+        };
+        PointNormal {
+            mean: if row { [0.0; 3] } else { mean.into() },
+            row,
+        }
     }
 }
