@@ -19,21 +19,27 @@ use glam::Vec3;
 pub(crate) struct Smoothing {
     /// cos(creaseAngle).
     cos: f32,
-    /// Per point: the mean of its faces' normals, or (row) its corners compare pairs.
+    /// Per point: the mean of its faces' normals, or its row of faces.
     per_point: Vec<PointNormal>,
-    /// Faces around point v: `faces[offsets[v]..offsets[v + 1]]`, in face order.
+    /// Faces of row r (the points whose corners compare pairs):
+    /// `faces[offsets[r]..offsets[r + 1]]`, in face order.
     offsets: Vec<u32>,
     faces: Vec<u32>,
     /// Pair comparisons still allowed.
     pub work_left: usize,
 }
 
-/// Per point: the normal all its corners take, or (`row`) none: its corners compare pairs.
+/// Per point: the normal all its corners take, or (zero) the row of faces its corners
+/// compare.
 #[derive(Clone, Copy)]
 struct PointNormal {
     mean: [f32; 3],
-    row: bool,
+    row: u32,
 }
+
+const NONE: u32 = u32::MAX;
+/// A point whose corners compare pairs, before its row is numbered.
+const ROW: u32 = u32::MAX - 1;
 
 /// Below this many points, the per-point work stays on the calling thread.
 const PARALLEL_MIN: usize = 1 << 15;
@@ -80,7 +86,7 @@ impl Smoothing {
         let mut per_point = vec![
             PointNormal {
                 mean: [0.0; 3],
-                row: false,
+                row: NONE,
             };
             points
         ];
@@ -105,11 +111,23 @@ impl Smoothing {
                 }
             }
         });
+        // Only the points on creases keep their faces: the list of every point's faces is
+        // the largest array here, and the corners' pass comes next.
+        let mut rows = vec![0u32];
+        let mut row_faces = Vec::new();
+        for (v, q) in per_point.iter_mut().enumerate() {
+            if q.row == ROW {
+                q.row = (rows.len() - 1) as u32;
+                row_faces.extend_from_slice(&faces[offsets[v] as usize..offsets[v + 1] as usize]);
+                rows.push(row_faces.len() as u32);
+            }
+        }
+        drop((offsets, faces));
         Smoothing {
             cos: p.crease_angle.cos(),
             per_point,
-            offsets,
-            faces,
+            offsets: rows,
+            faces: row_faces,
             work_left: work,
         }
     }
@@ -118,7 +136,7 @@ impl Smoothing {
     #[inline]
     pub fn shared(&self, v: usize) -> Option<[f32; 3]> {
         let PointNormal { mean, row } = self.per_point[v];
-        (!row).then_some(mean)
+        (row == NONE).then_some(mean)
     }
 
     /// The normal of corner (face `f`, vertex `v`), `n_f` being f's normal.
@@ -133,10 +151,11 @@ impl Smoothing {
         skipped: &mut Count,
     ) -> Vec3 {
         let PointNormal { mean, row } = self.per_point[v];
-        if !row {
+        if row == NONE {
             return Vec3::from(mean);
         }
-        let around = &self.faces[self.offsets[v] as usize..self.offsets[v + 1] as usize];
+        let r = row as usize;
+        let around = &self.faces[self.offsets[r] as usize..self.offsets[r + 1] as usize];
         if around.len() > *work {
             skipped.add(f, v as i64);
             return n_f;
@@ -173,7 +192,7 @@ impl PointTest<'_> {
         let Some((&first, rest)) = around.split_first() else {
             return PointNormal {
                 mean: [0.0; 3],
-                row: false,
+                row: NONE,
             };
         };
         let first = normal(first);
@@ -195,7 +214,7 @@ impl PointTest<'_> {
         };
         PointNormal {
             mean: if row { [0.0; 3] } else { mean.into() },
-            row,
+            row: if row { ROW } else { NONE },
         }
     }
 }
