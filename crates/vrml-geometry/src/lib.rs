@@ -46,9 +46,12 @@
 //! * Billboard does not turn toward a viewer; LOD picks level 0 unless [`Options::viewer`]
 //!   is set.
 //! * Texture images are not read: ImageTexture and MovieTexture give their URLs.
-//! * One thread. A 2 M-triangle smooth IndexedFaceSet costs about twice its own parsing and
-//!   resolving (README, Geometry); the passes over faces are independent enough to split
-//!   across threads, which is not done yet.
+//! * Threads: an IndexedFaceSet's face normals (pass 1) and its per-point smoothing decisions
+//!   are split across `std::thread::available_parallelism()` threads (at most 8) when the mesh
+//!   is large; the output is the same bit for bit on any number of threads. The pass that turns
+//!   corners into vertices and triangles (welding in first-use order) is one thread, and is
+//!   now the largest part: a 2 M-triangle smooth IndexedFaceSet still costs about 1.5 times its
+//!   own parsing and resolving in CPU time (README, Geometry).
 
 #![forbid(unsafe_code)]
 

@@ -87,11 +87,16 @@ enum Command {
     /// a stable contract.
     Stats(stats::Args),
     /// Write a file in another format, chosen by the output's extension: X3D XML (.x3d),
-    /// X3D classic VRML (.x3dv), gzipped (.x3dz, .x3dvz).
+    /// X3D classic VRML (.x3dv), gzipped (.x3dz, .x3dvz); glTF 2.0 (.glb, .gltf), Wavefront
+    /// OBJ with its MTL beside it (.obj), binary STL (.stl), binary PLY with vertex colours
+    /// (.ply).
     ///
-    /// The file is checked first (its errors stop the conversion). By default the scene is
-    /// written as the file has it: PROTOs, EXTERNPROTOs, DEF/USE, ROUTEs and comments kept; with
-    /// --expand, the flattened scene of `wrl expand`.
+    /// The file is checked first (its errors stop the conversion). For X3D, by default the
+    /// scene is written as the file has it: PROTOs, EXTERNPROTOs, DEF/USE, ROUTEs and comments
+    /// kept; with --expand, the flattened scene of `wrl expand`. The mesh formats hold every
+    /// Shape's triangles (and, where the format can, lines and points) in world space, Inline
+    /// worlds included, tessellated as `wrl stats` does (--segments, --stacks); what a format
+    /// cannot hold is a warning.
     Convert(convert::Args),
 }
 
