@@ -82,10 +82,10 @@ pub fn write_ply(
         report.non_finite(scene, &place, "the faces and segments touching them are");
         let appearance = instance
             .appearance
-            .map(|a| &tessellation.appearances[a.index()]);
-        if let Some(a) = appearance
+            .map(|a| (a.index(), &tessellation.appearances[a.index()]));
+        if let Some((i, a)) = appearance
             && a.texture.is_some()
-            && !std::mem::replace(&mut warned[instance.appearance.unwrap().index()], true)
+            && !std::mem::replace(&mut warned[i], true)
         {
             report.warn(
                 scene,
@@ -95,7 +95,7 @@ pub fn write_ply(
                 "PLY vertex colours do not carry the texture: the Shapes are written in their Color or Material colours (convert to .glb to keep textures)",
             );
         }
-        let material = appearance.and_then(|a| a.material);
+        let material = appearance.and_then(|(_, a)| a.material);
         let uniform = match (&mesh.primitives, material) {
             (_, None) => [1.0; 3],
             (Primitives::Triangles(_), Some(m)) => m.diffuse_color,
