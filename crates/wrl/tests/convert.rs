@@ -404,7 +404,7 @@ fn corpus_stl_agrees_with_stats_and_ply_obj_convert() {
         files += 1;
         triangles += want_t;
     }
-    println!("{files} corpus files (every {step}th valid one), {triangles} triangles: STL = stats");
+    println!("{files} corpus files (one valid file in {step}), {triangles} triangles: STL = stats");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
     assert!(files > 0, "no corpus file converted");
 }
