@@ -218,7 +218,17 @@ pub(crate) struct Kept<'a> {
     pub clean: bool,
 }
 
-impl Kept<'_> {
+impl<'a> Kept<'a> {
+    /// The faces of `run` alone (face numbers from 0 at its first face).
+    pub fn run(&self, run: &Run) -> Kept<'a> {
+        Kept {
+            points: self.points,
+            index: &self.index[run.start..run.end],
+            face_normals: &self.face_normals[run.first_face..run.first_face + run.faces],
+            clean: self.clean,
+        }
+    }
+
     /// `visit(f, corners)` for every kept face, `corners` being positions in coordIndex.
     #[inline]
     pub fn each(&self, ks: &mut Vec<u32>, mut visit: impl FnMut(usize, &[u32])) {
@@ -477,12 +487,64 @@ fn face_pass(
     want_box: bool,
     normals: &mut [[f32; 3]],
 ) -> FacePass {
-    let threads = if index.len() < PARALLEL_MIN {
+    face_pass_on(
+        threads_for(index.len()),
+        points,
+        index,
+        ccw,
+        want_box,
+        normals,
+    )
+}
+
+/// A run of whole faces of a coordIndex: `index[start..end]`, faces `first_face..` (`faces`
+/// of them).
+pub(crate) struct Run {
+    pub start: usize,
+    pub end: usize,
+    pub first_face: usize,
+    pub faces: usize,
+}
+
+/// `index` cut into at most `threads` runs of whole faces of about equal length, each cut
+/// after a separator.
+pub(crate) fn runs_of(index: &[i32], threads: usize) -> Vec<Run> {
+    let mut cuts = vec![0usize];
+    for t in 1..threads.max(1) {
+        let at = (index.len() * t / threads).max(*cuts.last().unwrap());
+        let after = index[at..].iter().position(|&i| i < 0).map(|k| at + k + 1);
+        match after {
+            Some(end) if end < index.len() => cuts.push(end),
+            _ => break,
+        }
+    }
+    cuts.push(index.len());
+    cuts.dedup();
+    let mut face = 0;
+    cuts.windows(2)
+        .map(|w| {
+            let run = &index[w[0]..w[1]];
+            let faces = run.iter().filter(|&&i| i < 0).count()
+                + usize::from(w[1] == index.len() && run.last().is_some_and(|&i| i >= 0));
+            let r = Run {
+                start: w[0],
+                end: w[1],
+                first_face: face,
+                faces,
+            };
+            face += faces;
+            r
+        })
+        .collect()
+}
+
+/// How many threads a pass over `len` coordIndex values gets.
+pub(crate) fn threads_for(len: usize) -> usize {
+    if len < PARALLEL_MIN {
         1
     } else {
         std::thread::available_parallelism().map_or(1, |n| n.get().min(8))
-    };
-    face_pass_on(threads, points, index, ccw, want_box, normals)
+    }
 }
 
 /// [`face_pass`] on `threads` threads.
@@ -497,29 +559,12 @@ fn face_pass_on(
     if threads <= 1 {
         return face_run(points, index, 0, 0, ccw, want_box, normals);
     }
-    // Cut after a separator near each multiple of len / threads.
-    let mut cuts = vec![0usize];
-    for t in 1..threads {
-        let at = (index.len() * t / threads).max(*cuts.last().unwrap());
-        let after = index[at..].iter().position(|&i| i < 0).map(|k| at + k + 1);
-        match after {
-            Some(end) if end < index.len() => cuts.push(end),
-            _ => break,
-        }
-    }
-    cuts.push(index.len());
-    cuts.dedup();
     let mut runs = Vec::new();
     let mut rest = normals;
-    let mut face = 0;
-    for w in cuts.windows(2) {
-        let run = &index[w[0]..w[1]];
-        let faces = run.iter().filter(|&&i| i < 0).count()
-            + usize::from(w[1] == index.len() && run.last().is_some_and(|&i| i >= 0));
-        let (mine, others) = std::mem::take(&mut rest).split_at_mut(faces);
+    for run in runs_of(index, threads) {
+        let (mine, others) = std::mem::take(&mut rest).split_at_mut(run.faces);
         rest = others;
-        runs.push((w[0], face, run, mine));
-        face += faces;
+        runs.push((run.start, run.first_face, &index[run.start..run.end], mine));
     }
     std::thread::scope(|scope| {
         let handles: Vec<_> = runs

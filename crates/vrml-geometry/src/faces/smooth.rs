@@ -15,6 +15,7 @@
 
 use super::{Count, Kept, Polygons};
 use glam::Vec3;
+use std::sync::atomic::{AtomicU32, Ordering};
 
 pub(crate) struct Smoothing {
     /// cos(creaseAngle).
@@ -54,26 +55,63 @@ impl Smoothing {
     /// the mark that its corners compare pairs.
     pub fn new(p: &Polygons, kept: &Kept, work: usize) -> Smoothing {
         let points = kept.points;
-        let mut buf = Vec::new();
+        // The faces around each point, in face order: counted per run of faces, the runs'
+        // counts give each run where its faces go in every point's list, then each run fills
+        // its places. Runs are cut by the number of threads, and each point's list comes out
+        // in face order whatever the cut.
+        let runs = super::runs_of(kept.index, super::threads_for(kept.index.len()));
+        let count = |run: &super::Run| {
+            let mut counts = vec![0u32; points];
+            kept.run(run).each_points(&mut Vec::new(), |_, vs| {
+                for &v in vs {
+                    counts[v as usize] += 1;
+                }
+            });
+            counts
+        };
+        let mut starts: Vec<Vec<u32>> = if runs.len() == 1 {
+            vec![count(&runs[0])]
+        } else {
+            std::thread::scope(|scope| {
+                let handles: Vec<_> = runs.iter().map(|run| scope.spawn(|| count(run))).collect();
+                let counts = handles.into_iter().map(|h| h.join());
+                counts
+                    .map(|c| c.expect("counting does not panic"))
+                    .collect()
+            })
+        };
         let mut offsets = vec![0u32; points + 1];
-        kept.each_points(&mut buf, |_, vs| {
-            for &v in vs {
-                offsets[v as usize + 1] += 1;
-            }
-        });
         for v in 0..points {
-            offsets[v + 1] += offsets[v];
-        }
-        let mut faces = vec![0u32; offsets[points] as usize];
-        let mut fill = offsets[..points].to_vec();
-        kept.each_points(&mut buf, |f, vs| {
-            for &v in vs {
-                let at = &mut fill[v as usize];
-                faces[*at as usize] = f as u32;
-                *at += 1;
+            let mut at = offsets[v];
+            for counts in &mut starts {
+                let n = counts[v];
+                counts[v] = at;
+                at += n;
             }
-        });
-        drop(fill);
+            offsets[v + 1] = at;
+        }
+        let faces: Vec<AtomicU32> = (0..offsets[points]).map(|_| AtomicU32::new(0)).collect();
+        let fill = |run: &super::Run, mut at: Vec<u32>| {
+            let first = run.first_face as u32;
+            kept.run(run).each_points(&mut Vec::new(), |f, vs| {
+                for &v in vs {
+                    let slot = &mut at[v as usize];
+                    // Each place is written by one run only: relaxed is enough.
+                    faces[*slot as usize].store(first + f as u32, Ordering::Relaxed);
+                    *slot += 1;
+                }
+            });
+        };
+        if runs.len() == 1 {
+            fill(&runs[0], starts.pop().expect("one run"));
+        } else {
+            std::thread::scope(|scope| {
+                for (run, at) in runs.iter().zip(starts) {
+                    scope.spawn(|| fill(run, at));
+                }
+            });
+        }
+        let faces: Vec<u32> = faces.into_iter().map(AtomicU32::into_inner).collect();
 
         let test = PointTest {
             half_cos: (p.crease_angle * 0.5).cos(),
