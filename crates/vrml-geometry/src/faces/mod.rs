@@ -441,10 +441,10 @@ fn build(
 }
 
 /// What pass 1 found over a run of faces.
-struct FacePass {
+pub(crate) struct FacePass {
     triangles: usize,
     /// Every face kept whole (see [`Kept::clean`]).
-    clean: bool,
+    pub clean: bool,
     separators: Count,
     out_of_range: Count,
     degenerate: Count,
@@ -540,15 +540,16 @@ pub(crate) fn runs_of(index: &[i32], threads: usize) -> Vec<Run> {
 
 /// How many threads a pass over `len` coordIndex values gets.
 pub(crate) fn threads_for(len: usize) -> usize {
-    if len < PARALLEL_MIN {
-        1
-    } else {
-        std::thread::available_parallelism().map_or(1, |n| n.get().min(8))
-    }
+    if len < PARALLEL_MIN { 1 } else { cores() }
+}
+
+/// The threads a large pass is split across: the cores, at most 8.
+pub(crate) fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get().min(8))
 }
 
 /// [`face_pass`] on `threads` threads.
-fn face_pass_on(
+pub(crate) fn face_pass_on(
     threads: usize,
     points: &[[f32; 3]],
     index: &[i32],

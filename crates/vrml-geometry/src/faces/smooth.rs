@@ -54,12 +54,25 @@ impl Smoothing {
     /// Smoothing of the kept faces: the faces around every point, then per point its mean or
     /// the mark that its corners compare pairs.
     pub fn new(p: &Polygons, kept: &Kept, work: usize) -> Smoothing {
+        let threads = (
+            super::threads_for(kept.index.len()),
+            if kept.points < PARALLEL_MIN {
+                1
+            } else {
+                super::cores()
+            },
+        );
+        Smoothing::new_on(threads, p, kept, work)
+    }
+
+    /// [`Smoothing::new`] with (runs of faces, runs of points) for the threads.
+    fn new_on(threads: (usize, usize), p: &Polygons, kept: &Kept, work: usize) -> Smoothing {
         let points = kept.points;
         // The faces around each point, in face order: counted per run of faces, the runs'
         // counts give each run where its faces go in every point's list, then each run fills
         // its places. Runs are cut by the number of threads, and each point's list comes out
         // in face order whatever the cut.
-        let runs = super::runs_of(kept.index, super::threads_for(kept.index.len()));
+        let runs = super::runs_of(kept.index, threads.0);
         let count = |run: &super::Run| {
             let mut counts = vec![0u32; points];
             kept.run(run).each_points(&mut Vec::new(), |_, vs| {
@@ -128,11 +141,7 @@ impl Smoothing {
             };
             points
         ];
-        let threads = if points < PARALLEL_MIN {
-            1
-        } else {
-            std::thread::available_parallelism().map_or(1, |n| n.get().min(8))
-        };
+        let threads = threads.1.max(1);
         let chunk = points.div_ceil(threads).max(1);
         std::thread::scope(|scope| {
             for (c, part) in per_point.chunks_mut(chunk).enumerate() {
@@ -253,6 +262,68 @@ impl PointTest<'_> {
         PointNormal {
             mean: if row { [0.0; 3] } else { mean.into() },
             row: if row { ROW } else { NONE },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::faces::{Polygons, TexCoord};
+
+    /// The same means, rows and row lists on any number of threads, on a bumpy surface whose
+    /// crease points are many (and one face with a repeated point).
+    #[test]
+    fn smoothing_is_the_same_on_any_number_of_threads() {
+        let n: i32 = 120;
+        let mut seed = 99u32;
+        let mut next = || {
+            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+            (seed >> 8) as f32 / (1 << 24) as f32
+        };
+        let points: Vec<[f32; 3]> = (0..n * n)
+            .map(|k| [(k % n) as f32, next() * 2.0, (k / n) as f32])
+            .collect();
+        let mut index = Vec::new();
+        for i in 0..n - 1 {
+            for j in 0..n - 1 {
+                let (v, w) = (i * n + j, (i + 1) * n + j);
+                index.extend_from_slice(&[v, w, v + 1, -1, v + 1, w, w + 1, -1]);
+            }
+        }
+        index.extend_from_slice(&[0, n, 1, n, -1]);
+        let p = Polygons {
+            points: &points,
+            coord_index: &index,
+            color: None,
+            normal: None,
+            tex_coord: TexCoord::None,
+            ccw: true,
+            convex: true,
+            crease_angle: 0.7,
+        };
+        let faces = index.iter().filter(|&&i| i < 0).count();
+        let mut face_normals = vec![[0.0f32; 3]; faces];
+        let pass = crate::faces::face_pass_on(1, &points, &index, true, false, &mut face_normals);
+        let kept = Kept {
+            points: points.len(),
+            index: &index,
+            face_normals: &face_normals,
+            clean: pass.clean,
+        };
+        let key = |s: &Smoothing| {
+            let per: Vec<([u32; 3], u32)> = s
+                .per_point
+                .iter()
+                .map(|q| (q.mean.map(f32::to_bits), q.row))
+                .collect();
+            (per, s.offsets.clone(), s.faces.clone())
+        };
+        let one = key(&Smoothing::new_on((1, 1), &p, &kept, 1 << 30));
+        assert!(one.1.len() > 100, "crease points: {}", one.1.len());
+        for threads in [(2, 2), (3, 5), (8, 1), (1, 7)] {
+            let other = key(&Smoothing::new_on(threads, &p, &kept, 1 << 30));
+            assert!(other == one, "{threads:?} threads differ from one");
         }
     }
 }
