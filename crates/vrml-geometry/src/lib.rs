@@ -46,12 +46,12 @@
 //! * Billboard does not turn toward a viewer; LOD picks level 0 unless [`Options::viewer`]
 //!   is set.
 //! * Texture images are not read: ImageTexture and MovieTexture give their URLs.
-//! * Threads: an IndexedFaceSet's face normals (pass 1) and its per-point smoothing decisions
-//!   are split across `std::thread::available_parallelism()` threads (at most 8) when the mesh
-//!   is large; the output is the same bit for bit on any number of threads. The pass that turns
-//!   corners into vertices and triangles (welding in first-use order) is one thread, and is
-//!   now the largest part: a 2 M-triangle smooth IndexedFaceSet still costs about 1.5 times its
-//!   own parsing and resolving in CPU time (README, Geometry).
+//! * Threads: a large IndexedFaceSet's face normals, the lists of faces around its points and
+//!   the per-point smoothing decisions are split across the cores (at most 8); the output is
+//!   the same bit for bit on any number of threads. The pass that turns corners into vertices
+//!   and triangles (welding in first-use order) is one thread and now the largest part: a
+//!   2 M-triangle smooth IndexedFaceSet still costs more than its own parsing and resolving
+//!   (README, Geometry).
 
 #![forbid(unsafe_code)]
 
