@@ -275,6 +275,22 @@ fn segments_and_warnings_go_through_as_in_stats() {
         "{err}"
     );
     assert!(err.contains("STL holds only triangles"), "{err}");
+    // The text was let go while converting and read again for the messages: the source line
+    // is shown under each warning.
+    assert!(err.contains("coordIndex [0 1 5 -1]"), "{err}");
+
+    // A gzipped input keeps its text (it cannot be read back as it was): same messages.
+    let gz = dir.join("w.wrl.gz");
+    let mut z = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
+    std::io::Write::write_all(&mut z, &std::fs::read(&input).unwrap()).unwrap();
+    std::fs::write(&gz, z.finish().unwrap()).unwrap();
+    let run = convert(&gz.to_string_lossy(), &out, &["--segments", "8"]);
+    assert_eq!(read_stl(&out).len() as u64, want);
+    assert!(
+        stderr(&run).contains("coordIndex [0 1 5 -1]"),
+        "{}",
+        stderr(&run)
+    );
 }
 
 #[test]
