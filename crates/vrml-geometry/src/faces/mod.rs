@@ -15,7 +15,7 @@ pub(crate) mod weld;
 
 use crate::mesh::Vertices;
 use glam::{DVec3, Vec3};
-use smooth::{Gather, Smoothing};
+use smooth::Smoothing;
 use weld::Weld;
 
 #[derive(Clone, Copy)]
@@ -218,7 +218,17 @@ pub(crate) struct Kept<'a> {
     pub clean: bool,
 }
 
-impl Kept<'_> {
+impl<'a> Kept<'a> {
+    /// The faces of `run` alone (face numbers from 0 at its first face).
+    pub fn run(&self, run: &Run) -> Kept<'a> {
+        Kept {
+            points: self.points,
+            index: &self.index[run.start..run.end],
+            face_normals: &self.face_normals[run.first_face..run.first_face + run.faces],
+            clean: self.clean,
+        }
+    }
+
     /// `visit(f, corners)` for every kept face, `corners` being positions in coordIndex.
     #[inline]
     pub fn each(&self, ks: &mut Vec<u32>, mut visit: impl FnMut(usize, &[u32])) {
@@ -234,6 +244,30 @@ impl Kept<'_> {
                 return;
             }
             visit(f, ks);
+        });
+    }
+
+    /// `visit(f, points)` for every kept face, `points` being its corners' point numbers (the
+    /// coordIndex values): for the passes that need no corner positions, without copying a
+    /// clean face's corners.
+    #[inline]
+    pub fn each_points(&self, buf: &mut Vec<i32>, mut visit: impl FnMut(usize, &[i32])) {
+        let mut ignored = Count::default();
+        let mut ks = Vec::new();
+        for_each_face(self.index, &mut ignored, |f, start, end| {
+            if self.face_normals[f] == [0.0; 3] {
+                return;
+            }
+            if self.clean {
+                visit(f, &self.index[start..end]);
+            } else if matches!(
+                corners(self.points, self.index, start, end, &mut ks),
+                Face::Ok
+            ) {
+                buf.clear();
+                buf.extend(ks.iter().map(|&k| self.index[k as usize]));
+                visit(f, buf);
+            }
         });
     }
 }
@@ -312,57 +346,20 @@ fn build(
     let index = p.coord_index;
     let mut ks: Vec<u32> = Vec::with_capacity(16);
 
-    // Pass 1: face normals, triangle count, the box of the points in use.
+    // Pass 1: face normals, triangle count, the box of the points in use (faces split
+    // across threads: each face's normal is a pure function of its corners).
     let faces = index.iter().filter(|&&i| i < 0).count()
         + usize::from(index.last().is_some_and(|&i| i >= 0));
-    let mut face_normals: Vec<[f32; 3]> = Vec::with_capacity(faces);
-    let mut triangles = 0usize;
-    let mut lo = Vec3::splat(f32::INFINITY);
-    let mut hi = Vec3::splat(f32::NEG_INFINITY);
+    let mut face_normals: Vec<[f32; 3]> = vec![[0.0; 3]; faces];
     let want_box = matches!(p.tex_coord, TexCoord::BoundingBox);
-    // Per point, the sum of its faces' normals, for creaseAngle smoothing.
-    let smooth = Smoothing::wanted(p);
-    let mut gather = smooth.then(|| Gather::new(points.len(), p.crease_angle));
-    let mut clean = true;
-    let mut separators = Count::default();
-    for_each_face(index, &mut separators, |f, start, end| {
-        face_normals.push([0.0; 3]);
-        let face = corners(points.len(), index, start, end, &mut ks);
-        clean &= matches!(face, Face::Ok) && ks.len() == end - start;
-        match face {
-            Face::OutOfRange(v) => problems.out_of_range.add(f, i64::from(v)),
-            Face::Degenerate => problems.degenerate.add(f, 0),
-            Face::Ok => match newell(points, index, &ks) {
-                None => {
-                    clean = false;
-                    problems.degenerate.add(f, 0);
-                }
-                Some(n) => {
-                    let n = n.normalize().as_vec3();
-                    let n = if p.ccw { n } else { -n };
-                    face_normals[f] = n.into();
-                    triangles += ks.len() - 2;
-                    if let Some(g) = &mut gather {
-                        for &k in &ks {
-                            g.add(index[k as usize] as usize, n);
-                        }
-                    }
-                    if want_box {
-                        for &k in &ks {
-                            let q = Vec3::from(points[index[k as usize] as usize]);
-                            lo = lo.min(q);
-                            hi = hi.max(q);
-                        }
-                    }
-                }
-            },
-        }
-    });
-    problems.separators = separators;
+    let pass = face_pass(points, index, p.ccw, want_box, &mut face_normals);
+    problems.separators = pass.separators;
+    problems.out_of_range = pass.out_of_range;
+    problems.degenerate = pass.degenerate;
+    let (triangles, clean, lo, hi) = (pass.triangles, pass.clean, pass.lo, pass.hi);
     if triangles > limits.triangles {
         return Err(TooMany(triangles));
     }
-
     // Pass 2: what smoothing needs (nothing for flat shading or given normals).
     let kept = Kept {
         points: points.len(),
@@ -370,7 +367,7 @@ fn build(
         face_normals: &face_normals,
         clean,
     };
-    let smoothing = gather.map(|g| Smoothing::new(p, &kept, g, limits.smoothing_work));
+    let smoothing = Smoothing::wanted(p).then(|| Smoothing::new(p, &kept, limits.smoothing_work));
 
     let box_axes = box_mapping(lo, hi);
 
@@ -441,6 +438,205 @@ fn build(
         }
     });
     Ok((weld.finish(), out))
+}
+
+/// What pass 1 found over a run of faces.
+pub(crate) struct FacePass {
+    triangles: usize,
+    /// Every face kept whole (see [`Kept::clean`]).
+    pub clean: bool,
+    separators: Count,
+    out_of_range: Count,
+    degenerate: Count,
+    lo: Vec3,
+    hi: Vec3,
+}
+
+impl FacePass {
+    /// The faces of `self` followed by those of `next`.
+    fn then(mut self, next: FacePass) -> FacePass {
+        let first = |a: &mut Count, b: Count| {
+            if a.n == 0 {
+                *a = b;
+            } else {
+                a.n += b.n;
+            }
+        };
+        self.triangles += next.triangles;
+        self.clean &= next.clean;
+        first(&mut self.separators, next.separators);
+        first(&mut self.out_of_range, next.out_of_range);
+        first(&mut self.degenerate, next.degenerate);
+        self.lo = self.lo.min(next.lo);
+        self.hi = self.hi.max(next.hi);
+        self
+    }
+}
+
+/// Below this many coordIndex values, pass 1 stays on the calling thread.
+const PARALLEL_MIN: usize = 1 << 16;
+
+/// Face normals of every face of `index` into `normals` (zero for a face that is skipped),
+/// with the counts of pass 1. Large meshes are cut into runs of whole faces, one per thread;
+/// the results do not depend on the cut (each normal depends on its face alone, the counts
+/// merge in order).
+fn face_pass(
+    points: &[[f32; 3]],
+    index: &[i32],
+    ccw: bool,
+    want_box: bool,
+    normals: &mut [[f32; 3]],
+) -> FacePass {
+    face_pass_on(
+        threads_for(index.len()),
+        points,
+        index,
+        ccw,
+        want_box,
+        normals,
+    )
+}
+
+/// A run of whole faces of a coordIndex: `index[start..end]`, faces `first_face..` (`faces`
+/// of them).
+pub(crate) struct Run {
+    pub start: usize,
+    pub end: usize,
+    pub first_face: usize,
+    pub faces: usize,
+}
+
+/// `index` cut into at most `threads` runs of whole faces of about equal length, each cut
+/// after a separator.
+pub(crate) fn runs_of(index: &[i32], threads: usize) -> Vec<Run> {
+    let mut cuts = vec![0usize];
+    for t in 1..threads.max(1) {
+        let at = (index.len() * t / threads).max(*cuts.last().unwrap());
+        let after = index[at..].iter().position(|&i| i < 0).map(|k| at + k + 1);
+        match after {
+            Some(end) if end < index.len() => cuts.push(end),
+            _ => break,
+        }
+    }
+    cuts.push(index.len());
+    cuts.dedup();
+    let mut face = 0;
+    cuts.windows(2)
+        .map(|w| {
+            let run = &index[w[0]..w[1]];
+            let faces = run.iter().filter(|&&i| i < 0).count()
+                + usize::from(w[1] == index.len() && run.last().is_some_and(|&i| i >= 0));
+            let r = Run {
+                start: w[0],
+                end: w[1],
+                first_face: face,
+                faces,
+            };
+            face += faces;
+            r
+        })
+        .collect()
+}
+
+/// How many threads a pass over `len` coordIndex values gets.
+pub(crate) fn threads_for(len: usize) -> usize {
+    if len < PARALLEL_MIN { 1 } else { cores() }
+}
+
+/// The threads a large pass is split across: the cores, at most 8.
+pub(crate) fn cores() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get().min(8))
+}
+
+/// [`face_pass`] on `threads` threads.
+pub(crate) fn face_pass_on(
+    threads: usize,
+    points: &[[f32; 3]],
+    index: &[i32],
+    ccw: bool,
+    want_box: bool,
+    normals: &mut [[f32; 3]],
+) -> FacePass {
+    if threads <= 1 {
+        return face_run(points, index, 0, 0, ccw, want_box, normals);
+    }
+    let mut runs = Vec::new();
+    let mut rest = normals;
+    for run in runs_of(index, threads) {
+        let (mine, others) = std::mem::take(&mut rest).split_at_mut(run.faces);
+        rest = others;
+        runs.push((run.start, run.first_face, &index[run.start..run.end], mine));
+    }
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = runs
+            .into_iter()
+            .map(|(offset, face, run, mine)| {
+                scope.spawn(move || face_run(points, run, offset, face, ccw, want_box, mine))
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("face normals do not panic"))
+            .reduce(FacePass::then)
+            .expect("at least one run")
+    })
+}
+
+/// [`face_pass`] over one run of whole faces: `index` starts at position `offset` of the
+/// whole coordIndex, with face number `first_face`.
+fn face_run(
+    points: &[[f32; 3]],
+    index: &[i32],
+    offset: usize,
+    first_face: usize,
+    ccw: bool,
+    want_box: bool,
+    normals: &mut [[f32; 3]],
+) -> FacePass {
+    let mut pass = FacePass {
+        triangles: 0,
+        clean: true,
+        separators: Count::default(),
+        out_of_range: Count::default(),
+        degenerate: Count::default(),
+        lo: Vec3::splat(f32::INFINITY),
+        hi: Vec3::splat(f32::NEG_INFINITY),
+    };
+    let mut ks: Vec<u32> = Vec::with_capacity(16);
+    let mut separators = Count::default();
+    for_each_face(index, &mut separators, |f, start, end| {
+        let face = corners(points.len(), index, start, end, &mut ks);
+        pass.clean &= matches!(face, Face::Ok) && ks.len() == end - start;
+        let at = first_face + f;
+        match face {
+            Face::OutOfRange(v) => pass.out_of_range.add(at, i64::from(v)),
+            Face::Degenerate => pass.degenerate.add(at, 0),
+            Face::Ok => match newell(points, index, &ks) {
+                None => {
+                    pass.clean = false;
+                    pass.degenerate.add(at, 0);
+                }
+                Some(n) => {
+                    let n = n.normalize().as_vec3();
+                    let n = if ccw { n } else { -n };
+                    normals[f] = n.into();
+                    pass.triangles += ks.len() - 2;
+                    if want_box {
+                        for &k in &ks {
+                            let q = Vec3::from(points[index[k as usize] as usize]);
+                            pass.lo = pass.lo.min(q);
+                            pass.hi = pass.hi.max(q);
+                        }
+                    }
+                }
+            },
+        }
+    });
+    if separators.n > 0 {
+        separators.first += offset;
+    }
+    pass.separators = separators;
+    pass
 }
 
 /// A given normal for corner `k` of face `f`, renormalised (6.30: they shall be unit length);
@@ -537,5 +733,70 @@ impl BoxAxes {
     fn map(&self, p: [f32; 3]) -> [f32; 2] {
         let d = Vec3::from(p) - self.lo;
         [d[self.s] * self.inv, d[self.t] * self.inv]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Pass 1 gives the same normals and counts, bit for bit, however many threads share it;
+    /// with bad faces (out of range, degenerate, separators below -1) spread over the runs.
+    #[test]
+    fn face_pass_is_the_same_on_any_number_of_threads() {
+        let n: i32 = 200;
+        let mut points = Vec::new();
+        let mut seed = 12345u32;
+        let mut next = || {
+            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+            (seed >> 8) as f32 / (1 << 24) as f32
+        };
+        for i in 0..n {
+            for j in 0..n {
+                points.push([i as f32, next(), j as f32]);
+            }
+        }
+        let mut index = Vec::new();
+        for i in 0..n - 1 {
+            for j in 0..n - 1 {
+                let v = i * n + j;
+                let w = v + n;
+                if (i + j) % 97 == 0 {
+                    index.extend_from_slice(&[v, v, w, -1]); // degenerate
+                } else if (i + j) % 101 == 0 {
+                    index.extend_from_slice(&[v, 1 << 30, w, -2]); // out of range, odd end
+                } else if j % 2 == 0 {
+                    index.extend_from_slice(&[v, v + 1, w + 1, w, -1]); // a quad
+                } else {
+                    index.extend_from_slice(&[v, v + 1, w, -1, v + 1, w + 1, w, -1]);
+                }
+            }
+        }
+        index.extend_from_slice(&[0, 1, n]); // a last face without -1
+        let faces = index.iter().filter(|&&i| i < 0).count() + 1;
+        let run = |threads: usize| {
+            let mut normals = vec![[0.0f32; 3]; faces];
+            let pass = face_pass_on(threads, &points, &index, true, true, &mut normals);
+            let key = (
+                pass.triangles,
+                pass.clean,
+                pass.separators,
+                pass.out_of_range,
+                pass.degenerate,
+                pass.lo.to_array().map(f32::to_bits),
+                pass.hi.to_array().map(f32::to_bits),
+            );
+            let bits: Vec<[u32; 3]> = normals.iter().map(|n| n.map(f32::to_bits)).collect();
+            (key, bits)
+        };
+        let one = run(1);
+        assert!(
+            one.0.2.n > 0 && one.0.3.n > 0 && one.0.4.n > 0,
+            "{:?}",
+            one.0
+        );
+        for threads in [2, 3, 7, 64] {
+            assert!(run(threads) == one, "{threads} threads differ from one");
+        }
     }
 }
