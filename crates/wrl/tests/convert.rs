@@ -321,20 +321,34 @@ fn usage_errors_for_mesh_formats() {
 }
 
 #[test]
-#[ignore = "the glTF writer (crates/vrml-export/src/gltf/) is another helper's and not in yet: it panics with unimplemented!"]
 fn glb_and_gltf_are_written() {
     let dir = folder("gltf");
-    let input = write_scene(&dir, "a.wrl", "Shape { geometry Box {} }");
-    convert(&input, &dir.join("a.glb"), &[]);
-    assert!(
-        std::fs::read(dir.join("a.glb"))
-            .unwrap()
-            .starts_with(b"glTF")
+    let input = write_scene(
+        &dir,
+        "a.wrl",
+        "DEF Up Transform { translation 0 1 0 children Shape { geometry Box {} } }",
     );
+    convert(&input, &dir.join("a.glb"), &[]);
+    let glb = std::fs::read(dir.join("a.glb")).unwrap();
+    assert!(glb.starts_with(b"glTF"), "the .glb magic");
+    assert_eq!(u32::from_le_bytes(glb[4..8].try_into().unwrap()), 2, "glTF 2");
+    let length = u32::from_le_bytes(glb[8..12].try_into().unwrap()) as usize;
+    assert_eq!(length, glb.len(), "the header's length is the file's");
     convert(&input, &dir.join("a.gltf"), &[]);
     let json: serde_json::Value =
         serde_json::from_slice(&std::fs::read(dir.join("a.gltf")).unwrap()).unwrap();
     assert_eq!(json["asset"]["version"], "2.0");
+    // The DEF'd Transform is a named node with its translation; the Box one mesh of 12
+    // triangles (36 indices) on 24 corners (a normal per face).
+    let nodes = json["nodes"].as_array().unwrap();
+    let up = nodes.iter().find(|n| n["name"] == "Up").expect("a node named Up");
+    assert_eq!(up["translation"], serde_json::json!([0.0, 1.0, 0.0]));
+    assert_eq!(json["meshes"].as_array().unwrap().len(), 1);
+    let primitive = &json["meshes"][0]["primitives"][0];
+    let accessor = |i: &serde_json::Value| &json["accessors"][i.as_u64().unwrap() as usize];
+    assert_eq!(accessor(&primitive["indices"])["count"], 36);
+    assert_eq!(accessor(&primitive["attributes"]["POSITION"])["count"], 24);
+    assert!(json["buffers"][0]["uri"].as_str().unwrap().starts_with("data:"));
 }
 
 /// Every valid corpus file: its STL has `wrl stats`' triangle count and (summed here from the
