@@ -14,15 +14,16 @@ fn render(path: &std::path::Path, threads: usize) -> (Image, String) {
     let document = vrml_parser::parse(&text).expect("fixture parses");
     let loader = FileLoader::new(path.parent().unwrap().to_path_buf());
     let location = path.to_string_lossy().into_owned();
-    let resolved = vrml_runtime::resolve(
-        &document,
-        &vrml_runtime::Options {
-            loader: Some(&loader),
-            location: &location,
-            ..vrml_runtime::Options::default()
-        },
-    )
-    .expect("fixture resolves");
+    let resolve_options = vrml_runtime::Options {
+        loader: Some(&loader),
+        location: &location,
+        ..vrml_runtime::Options::default()
+    };
+    let mut resolved =
+        vrml_runtime::resolve(&document, &resolve_options).expect("fixture resolves");
+    // Inline worlds are grafted by the runtime, as `wrl render` does; what that finds is part
+    // of the fixture's warnings.
+    let inlined = vrml_runtime::inline(&mut resolved, &resolve_options);
     let options = Options {
         width: 160,
         height: 120,
@@ -30,13 +31,14 @@ fn render(path: &std::path::Path, threads: usize) -> (Image, String) {
         threads,
         loader: Some(&loader),
         location: &location,
+        sources: &resolved.sources,
         ..Options::default()
     };
     let rendered = vrml_render::render(&resolved.scene, &options).expect("fixture renders");
     let name = path.file_name().unwrap().to_string_lossy().into_owned();
-    let warnings: String = rendered
-        .warnings
+    let warnings: String = inlined
         .iter()
+        .chain(&rendered.warnings)
         .map(|w| w.render((&name, &text), &resolved.sources))
         .collect();
     // The loader names files by their full path: keep the goldens independent of the clone.

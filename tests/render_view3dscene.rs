@@ -154,10 +154,13 @@ fn ours(file: &Path, width: u32, height: u32) -> Result<(Image, Image, usize), S
         location: &location,
         ..vrml_runtime::Options::default()
     };
-    let scene = vrml_runtime::resolve(&document, &resolve_options)
-        .map_err(|e| format!("resolve: {e}"))?
-        .scene;
+    let mut resolved =
+        vrml_runtime::resolve(&document, &resolve_options).map_err(|e| format!("resolve: {e}"))?;
+    // The Inline worlds, as `wrl render` reads them (a file that cannot be read is left out).
+    vrml_runtime::inline(&mut resolved, &resolve_options);
+    let scene = resolved.scene;
     let mut options = castle_options(width, height, &loader, &location);
+    options.sources = &resolved.sources;
     let tessellation =
         vrml_geometry::tessellate(&scene, &options.geometry).map_err(|e| e.to_string())?;
     let has_viewpoint = scene

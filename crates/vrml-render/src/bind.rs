@@ -25,15 +25,15 @@ pub(crate) struct Bound {
 
 /// Find the bindable nodes. File order is the depth-first pre-order of the transformation
 /// hierarchy, every Switch choice and LOD level included (a Viewpoint under a Switch is still
-/// used with its transform, geometry.md 10.1); nodes inside Inline files are never bound (they
-/// are not in this scene). At most `max_visits` places are looked at.
+/// used with its transform, geometry.md 10.1); nodes of inlined files, below the Groups that
+/// `vrml_runtime::inline` put in place of Inline nodes ([`Scene::inlined`]), are never bound
+/// (4.6.10, 6.25). At most `max_visits` places are looked at.
 pub(crate) fn bindables(scene: &Scene, max_visits: usize) -> Bound {
     let mut bound = Bound::default();
     let mut seen = std::collections::HashSet::new();
-    for visit in scene
-        .walk_with(|_: &Scene, _: &Edge<'_>| true)
-        .take(max_visits)
-    {
+    let inlined: std::collections::HashSet<_> = scene.inlined().iter().copied().collect();
+    let outside_inlines = |_: &Scene, edge: &Edge<'_>| !inlined.contains(&edge.parent);
+    for visit in scene.walk_with(outside_inlines).take(max_visits) {
         let placed = Placed {
             node: visit.node,
             world: visit.world,

@@ -42,10 +42,12 @@
 //! * A depth buffer with exact integer edge functions (shared edges are drawn once), clipping
 //!   at the near plane, [`Options::samples`] samples per pixel averaged (supersampling), and
 //!   tiles drawn on every core. The same picture whatever the thread count.
-//! * Inline files (6.25) are read through the loader, resolved and tessellated once each and
-//!   drawn at every place of their Inlines (nested ones too, cycles refused with a warning);
-//!   their lights light as they would in place, their bindable nodes are never bound. A scene
-//!   whose Inlines `vrml_runtime::inline` has already grafted is drawn as it is.
+//! * Inline worlds (6.25) are drawn once `vrml_runtime::inline` has grafted them into the
+//!   scene (the renderer reads no scene file itself): their lights light as they would in place
+//!   (a DirectionalLight at an inlined file's root lights that world, below the Group standing
+//!   for the Inline), their bindable nodes are never bound (4.6.10: nothing below a Group of
+//!   [`Scene::inlined`] is a candidate), and their textures' relative URLs are resolved against
+//!   their own files ([`Options::sources`]). An Inline left in the scene draws nothing.
 //! * Bad input never panics: a texture that cannot be read, a bad field value, a missing
 //!   Viewpoint chosen by name give a warning or an error naming the node and its place; every
 //!   limit is an [`Options`] field.
@@ -66,7 +68,6 @@ mod draw;
 mod fog;
 mod gather;
 mod image;
-mod inline;
 mod light;
 mod raster;
 mod shade;
@@ -117,6 +118,18 @@ pub enum RenderError {
     },
 }
 
+/// Where the relative URLs of `node` are resolved: the location of the file it is written
+/// in (4.5.3), the scene's own for nodes made by expansion or written in it.
+pub(crate) fn base_location<'a>(node: &Node, options: &Options<'a>) -> &'a str {
+    match node.location().map(|l| l.source.0) {
+        Some(n) if n > 0 => options
+            .sources
+            .get(n as usize - 1)
+            .map_or(options.location, |s| s.name.as_str()),
+        _ => options.location,
+    }
+}
+
 /// A warning of kind `code` about `node`, at its place in the source.
 pub(crate) fn warning(code: Code, node: &Node, message: String) -> Diagnostic {
     Diagnostic {
@@ -152,6 +165,11 @@ pub struct Options<'a> {
     pub loader: Option<&'a dyn Loader>,
     /// The scene's own location, against which the loader resolves relative URLs.
     pub location: &'a str,
+    /// The other files the scene's nodes come from (`Resolved::sources`: EXTERNPROTO files and
+    /// the files `vrml_runtime::inline` read), numbered as in the nodes' locations: a texture's
+    /// relative URLs are resolved against the file it is written in (default none: every
+    /// node's URLs against [`Options::location`]).
+    pub sources: &'a [vrml_runtime::Source],
     /// How RGB textures combine with the Material (default the spec's [`TextureMode::Replace`]).
     pub texture_mode: TextureMode,
     /// Ambient light every lit shape receives besides its lights' (default 0: VRML97 has no
@@ -171,8 +189,6 @@ pub struct Options<'a> {
     /// Most places of the scene walked for lights and bindable nodes (default 10 million; a
     /// scene USE'ing groups in groups can have exponentially many places).
     pub max_places: usize,
-    /// Deepest chain of Inline files inlining each other (default 16).
-    pub max_inline_depth: usize,
     /// How the geometry is tessellated (sphere facets...) and its limits.
     pub geometry: vrml_geometry::Options,
 }
@@ -191,6 +207,7 @@ impl Default for Options<'_> {
             threads: 0,
             loader: None,
             location: "",
+            sources: &[],
             texture_mode: TextureMode::Replace,
             global_ambient: 0.0,
             default_background: [0.0; 3],
@@ -199,7 +216,6 @@ impl Default for Options<'_> {
             max_samples: 1 << 28,
             max_texture_pixels: 1 << 24,
             max_places: 10_000_000,
-            max_inline_depth: 16,
             geometry: vrml_geometry::Options::default(),
         }
     }
@@ -252,9 +268,9 @@ pub fn render_tessellation(
 ) -> Result<Rendered, RenderError> {
     samples_per_axis(options)?;
     let mut warnings = tessellation.warnings.clone();
-    let inlines = inline::read(scene, options.location, options, &mut warnings);
     for skipped in &tessellation.skipped {
-        // Inline files are read here (the geometry crate leaves them).
+        // An Inline still in the scene is one that `vrml_runtime::inline` could not read (it
+        // said why) or was not asked to read (then the caller chose to leave the worlds out).
         if skipped.type_name != "Inline" {
             warnings.push(warning(
                 Code::Geometry,
@@ -263,41 +279,16 @@ pub fn render_tessellation(
             ));
         }
     }
-    for file in &inlines.files {
-        let skipped = file
-            .tessellation
-            .skipped
-            .iter()
-            .filter(|s| s.type_name != "Inline");
-        let problems = file.tessellation.warnings.len() + skipped.count();
-        if problems > 0 {
-            warnings.push(Diagnostic {
-                code: Code::Inline,
-                severity: Severity::Warning,
-                message: format!(
-                    "in the inlined file {}: {problems} geometry warnings or skipped nodes (`wrl check` and `wrl stats` on that file show them)",
-                    file.location
-                ),
-                location: file.report,
-                labels: Vec::new(),
-            });
-        }
-    }
     let bound = bind::bindables(scene, options.max_places);
-    let main = (scene, tessellation, options.location);
-    let mut lights = light::SceneLights::default();
-    for part in &inlines.parts {
-        let (part_scene, ..) = inlines.source(part.source, main);
-        light::collect(
-            &mut lights,
-            (part.source, part_scene),
-            part.world,
-            &part.path,
-            options.max_places,
-        );
-    }
+    let mut lights = light::collect(scene, options.max_places);
     let mut textures = texture::Textures::new(options.loader, options.max_texture_pixels);
-    let draw = gather::gather(main, &inlines, &lights, &mut textures, &mut warnings);
+    let draw = gather::gather(
+        (scene, tessellation),
+        options,
+        &lights,
+        &mut textures,
+        &mut warnings,
+    );
     let camera = match options.camera {
         Some(camera) => camera,
         None => camera::choose(
@@ -417,7 +408,7 @@ fn render_list(
         Some(b) => background::Background::from_node(
             scene.node(b.node),
             b.world,
-            (textures, options.location),
+            (textures, base_location(scene.node(b.node), options)),
             warnings,
         ),
         None => background::Background::uniform(options.default_background.into()),

@@ -2,10 +2,9 @@
 //! part of the scene with their world transforms, and how much of each reaches a point
 //! (attenuation, radius, the spot cone of Table 4.7).
 
-use crate::inline::Key;
 use crate::traverse::drawn;
 use glam::{Affine3A, Mat4, Vec3};
-use vrml_runtime::{FieldValue, Node, NodeKind, Scene};
+use vrml_runtime::{FieldValue, Node, NodeId, NodeKind, Scene};
 
 /// Where a light comes from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -114,17 +113,18 @@ fn spot_factor(s: &Spot, d: Vec3, r: f32) -> Option<f32> {
 pub(crate) struct SceneLights {
     pub lights: Vec<Light>,
     /// Lights that reach every lit shape: PointLight, SpotLight, the headlight, and
-    /// DirectionalLights at the root of the main file (whose group is the whole scene).
+    /// DirectionalLights at the root of the file (whose group is the whole scene).
     pub global: Vec<u32>,
     /// The other DirectionalLights, each with the path from a root to its parent group (for a
-    /// root light of an inlined file, the Inline): it lights the shapes below that group
-    /// (4.6.6), those whose path starts with this one.
-    pub scoped: Vec<(u32, Vec<Key>)>,
+    /// root light of an inlined file, the Group that `vrml_runtime::inline` put in place of the
+    /// Inline): it lights the shapes below that group (4.6.6), those whose path starts with
+    /// this one.
+    pub scoped: Vec<(u32, Vec<NodeId>)>,
 }
 
 impl SceneLights {
     /// The DirectionalLights that reach the Shape whose path from a root is `path`.
-    pub fn scope(&self, path: &[Key]) -> Vec<u32> {
+    pub fn scope(&self, path: &[NodeId]) -> Vec<u32> {
         self.scoped
             .iter()
             .filter(|(_, group)| path.len() > group.len() && path.starts_with(group))
@@ -133,21 +133,15 @@ impl SceneLights {
     }
 }
 
-/// Walk the drawn part of `scene` (source `source`, placed by `world` below `prefix`; at most
-/// `max_places` places) and add its lights that are on.
-pub(crate) fn collect(
-    out: &mut SceneLights,
-    (source, scene): (u32, &Scene),
-    world: Mat4,
-    prefix: &[Key],
-    max_places: usize,
-) {
-    // path: the nodes from the main scene's roots down to the current one.
-    let mut path: Vec<Key> = prefix.to_vec();
-    let base = prefix.len();
+/// The lights that are on in the drawn part of `scene` (at most `max_places` places walked),
+/// inlined worlds included: they light as they would in place.
+pub(crate) fn collect(scene: &Scene, max_places: usize) -> SceneLights {
+    let mut out = SceneLights::default();
+    // path: the nodes from the roots down to the current one.
+    let mut path: Vec<NodeId> = Vec::new();
     for visit in scene.walk_with(drawn).take(max_places) {
-        path.truncate(base + visit.depth);
-        path.push((source, visit.node));
+        path.truncate(visit.depth);
+        path.push(visit.node);
         let node = scene.node(visit.node);
         if !matches!(node.kind(), NodeKind::Builtin(_))
             || !matches!(
@@ -157,12 +151,12 @@ pub(crate) fn collect(
         {
             continue;
         }
-        let Some(light) = light(node, world * visit.world) else {
+        let Some(light) = light(node, visit.world) else {
             continue;
         };
         let index = out.lights.len() as u32;
         out.lights.push(light);
-        let group = &path[..base + visit.depth];
+        let group = &path[..visit.depth];
         match light.kind {
             Kind::Directional { .. } if !group.is_empty() => {
                 out.scoped.push((index, group.to_vec()));
@@ -170,6 +164,7 @@ pub(crate) fn collect(
             _ => out.global.push(index),
         }
     }
+    out
 }
 
 /// A light node placed by `world`, or `None` when it is off or degenerate.

@@ -2,7 +2,7 @@
 
 use crate::io::InputArgs;
 use crate::report::{ReportArgs, Reporter};
-use crate::resolve::{ResolveArgs, loader, location, resolve};
+use crate::resolve::{ResolveArgs, loader, location, resolve_world};
 use crate::{Outcome, io};
 use std::time::Instant;
 use vrml_render::{TextureMode, ViewpointChoice};
@@ -72,18 +72,21 @@ pub fn run(args: &Args) -> Outcome {
         Err(outcome) => return outcome,
     };
     let main = (input.name.as_str(), input.text.as_str());
-    let resolved = match resolve(&input, &document, &args.resolve, &options) {
-        Ok(resolved) => resolved,
+    // The Inline worlds are grafted into the scene (`vrml_runtime::inline`); an inlined file
+    // with errors is reported and its Inline draws nothing, the rest is still drawn.
+    let (resolved, inlined) = match resolve_world(&input, &document, &args.resolve, &options) {
+        Ok(world) => world,
         Err(e) => {
             let all = found.iter().chain(&e.errors).chain(&e.warnings);
             reporter.report(main, &e.sources, all);
             return Outcome::Errors;
         }
     };
+    let inlined_errors = inlined.iter().any(|d| d.is_error());
     reporter.report(
         main,
         &resolved.sources,
-        found.iter().chain(&resolved.warnings),
+        found.iter().chain(&resolved.warnings).chain(&inlined),
     );
     let read = start.elapsed();
 
@@ -105,6 +108,7 @@ pub fn run(args: &Args) -> Outcome {
         threads: args.threads,
         loader: Some(&loader),
         location: &location,
+        sources: &resolved.sources,
         texture_mode: if args.modulate {
             TextureMode::Modulate
         } else {
@@ -162,6 +166,13 @@ pub fn run(args: &Args) -> Outcome {
             render_cpu.map_or(String::new(), |c| format!(" ({c:.2} s of CPU)")),
             (start.elapsed() - drawn).as_secs_f64(),
         );
+    }
+    if inlined_errors {
+        eprintln!(
+            "wrl render: wrote {}, without the Inline worlds whose files have errors",
+            args.output
+        );
+        return Outcome::Errors;
     }
     Outcome::Clean
 }

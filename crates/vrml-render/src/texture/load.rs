@@ -2,18 +2,16 @@
 //! ImageTexture through the sandboxed [`Loader`], PixelTexture from its SFImage.
 
 use super::{Texture, decode};
-use crate::inline::Key;
 use std::collections::HashMap;
 use vrml_geometry::TextureSource;
-use vrml_runtime::{Image, Loader, Node, Scene};
+use vrml_runtime::{Image, Loader, Node, NodeId, Scene};
 
 /// The textures of one render, decoded on first use.
 pub(crate) struct Textures<'a> {
     pub loader: Option<&'a dyn Loader>,
     pub max_pixels: u64,
-    /// Each texture node's index into `list`, or `None` when it gives no texture; nodes are
-    /// keyed by their scene (the main one, or an inlined file) too.
-    by_node: HashMap<Key, Option<usize>>,
+    /// Each texture node's index into `list`, or `None` when it gives no texture.
+    by_node: HashMap<NodeId, Option<usize>>,
     pub list: Vec<Texture>,
 }
 
@@ -27,21 +25,23 @@ impl<'a> Textures<'a> {
         }
     }
 
-    /// The decoded image of `texture` of `scene` (source `source` of the picture, whose relative
-    /// URLs are resolved against `location`), or `None` with a warning when it cannot be had:
-    /// the shape is then drawn untextured (6.22: an ImageTexture that loads nothing disables
-    /// texturing). Warnings about inlined files go to `report`.
+    /// The decoded image of `texture` of `scene` (its relative URLs resolved against the
+    /// location of the file it is written in, [`crate::base_location`]), or `None` with a
+    /// warning when it cannot be had: the shape is then drawn untextured (6.22: an
+    /// ImageTexture that loads nothing disables texturing).
     pub fn get(
         &mut self,
-        (source, scene, location): (u32, &Scene, &str),
+        scene: &Scene,
         texture: &vrml_geometry::Texture,
+        options: &crate::Options,
         report: &mut dyn FnMut(&Node, String),
     ) -> Option<usize> {
-        let key = (source, texture.node);
+        let key = texture.node;
         if let Some(&known) = self.by_node.get(&key) {
             return known;
         }
         let node = scene.node(texture.node);
+        let location = crate::base_location(node, options);
         let decoded = match &texture.source {
             TextureSource::Image { url } => self.image(
                 node,
