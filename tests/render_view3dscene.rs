@@ -30,15 +30,20 @@ use std::process::Command;
 use vrml_render::{Camera, Image, Options, TextureMode};
 use vrml_runtime::FileLoader;
 
-/// The share of compared scenes without Text that must agree. The target is 0.9; the
-/// whole corpus reaches 0.83 today (README, Rendering), so this is the floor that guards it
-/// until the remaining differences (listed there) are closed.
-const MIN_AGREEING: f64 = 0.8;
+/// The share of compared scenes that must agree (the target).
+const MIN_AGREEING: f64 = 0.9;
+
+/// Scenes where view3dscene knowingly departs from VRML97 and we keep the spec's picture, left
+/// out of the count (each listed in the README's render table with its reason).
+const KNOWN: &[(&str, &str)] = &[];
 
 /// A pixel is background when no channel differs from the background alone by more than this.
 const BACKGROUND: i32 = 4;
 /// A pixel is covered when some channel differs from the background alone by more than this.
 const COVERED: i32 = 16;
+/// How far apart (in pixels, along x and y) the same edge may be drawn in the two pictures:
+/// a pixel covered in one picture only still agrees when the other covers a pixel this close.
+const EDGE: isize = 1;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).to_path_buf()
@@ -214,14 +219,38 @@ fn distance(image: &Image, background: &Image) -> Vec<i32> {
         .collect()
 }
 
-fn compare(ours: &Image, peer: &Image, background: &Image) -> Score {
+/// Whether some pixel within `EDGE` pixels of `i` (a square around it) is covered.
+fn covered_near(d: &[i32], width: usize, i: usize) -> bool {
+    let height = d.len() / width;
+    let (x, y) = ((i % width) as isize, (i / width) as isize);
+    (-EDGE..=EDGE).any(|dy| {
+        (-EDGE..=EDGE).any(|dx| {
+            let (nx, ny) = (x + dx, y + dy);
+            nx >= 0
+                && ny >= 0
+                && (nx as usize) < width
+                && (ny as usize) < height
+                && d[ny as usize * width + nx as usize] > COVERED
+        })
+    })
+}
+
+/// The scores of two pictures of one scene: strict, and with the edge tolerance.
+fn compare(ours: &Image, peer: &Image, background: &Image) -> (Score, Score) {
     let a = distance(ours, background);
     let b = distance(peer, background);
-    let (mut agree, mut disagree, mut sum) = (0u64, 0u64, 0u64);
+    let width = ours.width as usize;
+    let (mut agree, mut strict_clash, mut clash, mut sum) = (0u64, 0u64, 0u64, 0u64);
     for (i, (&x, &y)) in a.iter().zip(&b).enumerate() {
-        let clash = (x > COVERED && y <= BACKGROUND) || (y > COVERED && x <= BACKGROUND);
-        if clash {
-            disagree += 1;
+        let strict = (x > COVERED && y <= BACKGROUND) || (y > COVERED && x <= BACKGROUND);
+        if strict {
+            strict_clash += 1;
+            // Covered in one picture only: a disagreement unless the other picture covers a
+            // pixel next to it (the same edge, placed a pixel apart).
+            let other = if x > COVERED { &b } else { &a };
+            if !covered_near(other, width, i) {
+                clash += 1;
+            }
         } else if x > COVERED || y > COVERED {
             agree += 1;
             sum += (0..3)
@@ -229,18 +258,28 @@ fn compare(ours: &Image, peer: &Image, background: &Image) -> Score {
                 .sum::<u32>() as u64;
         }
     }
-    Score {
-        iou: if agree + disagree == 0 {
+    let color = if agree == 0 {
+        0.0
+    } else {
+        sum as f64 / agree as f64 / 3.0
+    };
+    let iou = |agreeing: u64, disagreeing: u64| {
+        if agreeing + disagreeing == 0 {
             1.0
         } else {
-            agree as f64 / (agree + disagree) as f64
+            agreeing as f64 / (agreeing + disagreeing) as f64
+        }
+    };
+    (
+        Score {
+            iou: iou(agree, strict_clash),
+            color,
         },
-        color: if agree == 0 {
-            0.0
-        } else {
-            sum as f64 / agree as f64 / 3.0
+        Score {
+            iou: iou(agree + strict_clash - clash, clash),
+            color,
         },
-    }
+    )
 }
 
 /// Whether the text has a `Text` node (the word, then `{` after optional white space).
@@ -322,10 +361,9 @@ fn renders_agree_with_view3dscene() {
         valid.iter().step_by(11).collect()
     };
 
-    let mut scores: Vec<(String, Score)> = Vec::new();
-    // Scenes with Text, which the geometry crate does not tessellate yet (view3dscene frames
-    // and draws their glyphs).
-    let mut with_text: Vec<String> = Vec::new();
+    // (path, strict score, score with the edge tolerance, whether it has Text)
+    let mut scores: Vec<(String, Score, Score, bool)> = Vec::new();
+    let mut known: Vec<(String, Score, &str)> = Vec::new();
     let (mut blank, mut failed) = (0, 0);
     let mut unrendered: Vec<(String, String)> = Vec::new();
     for path in &files {
@@ -344,38 +382,44 @@ fn renders_agree_with_view3dscene() {
         };
         match ours(&file, width, height) {
             Ok((image, background, _)) => {
-                let score = compare(&image, &peer, &background);
+                let (strict, score) = compare(&image, &peer, &background);
                 let source =
                     String::from_utf8_lossy(&std::fs::read(&file).unwrap_or_default()).into_owned();
-                if uses_text(&source) {
-                    with_text.push(path.to_string());
+                let name = path.replace('/', "_").replace(".wrl", ".png");
+                let _ = std::fs::write(worst_dir.join(name), side_by_side(&image, &peer).png());
+                if let Some((_, why)) = KNOWN.iter().find(|(p, _)| p == path) {
+                    known.push((path.to_string(), score, why));
+                    continue;
                 }
                 if all || !score.passes() {
                     common::report(&format!(
-                        "{path}: IoU {:.3}, colour {:.1}{}",
+                        "{path}: IoU {:.3} (strict {:.3}), colour {:.1}{}",
                         score.iou,
+                        strict.iou,
                         score.color,
                         if score.passes() { "" } else { "  FAIL" }
                     ));
                 }
-                let name = path.replace('/', "_").replace(".wrl", ".png");
-                let _ = std::fs::write(worst_dir.join(name), side_by_side(&image, &peer).png());
-                scores.push((path.to_string(), score));
+                scores.push((path.to_string(), strict, score, uses_text(&source)));
             }
             Err(why) => unrendered.push((path.to_string(), why)),
         }
     }
 
     let compared = scores.len() + unrendered.len();
-    let passed = scores.iter().filter(|(_, s)| s.passes()).count();
-    let ious: Vec<f64> = scores.iter().map(|(_, s)| s.iou).collect();
-    let colors: Vec<f64> = scores.iter().map(|(_, s)| s.color).collect();
+    let passed = scores.iter().filter(|s| s.2.passes()).count();
+    let strict_passed = scores.iter().filter(|s| s.1.passes()).count();
+    let percent = |n: usize, of: usize| 100.0 * n as f64 / of.max(1) as f64;
     common::report(&format!(
-        "render vs view3dscene at {width}x{height}: {} files, {blank} blank and {failed} failed in view3dscene, {compared} compared, {passed} pass ({:.1} %), {} not rendered by wrl",
+        "render vs view3dscene at {width}x{height}: {} files, {blank} blank and {failed} failed in view3dscene, {} known differences left out, {compared} compared, {passed} pass ({:.1} %; {strict_passed}, {:.1} %, without the edge tolerance), {} not rendered by wrl",
         files.len(),
-        100.0 * passed as f64 / compared.max(1) as f64,
+        known.len(),
+        percent(passed, compared),
+        percent(strict_passed, compared),
         unrendered.len()
     ));
+    let ious: Vec<f64> = scores.iter().map(|s| s.2.iou).collect();
+    let colors: Vec<f64> = scores.iter().map(|s| s.2.color).collect();
     common::report(&bucket_line(
         "IoU",
         &ious,
@@ -386,37 +430,45 @@ fn renders_agree_with_view3dscene() {
         &colors,
         &[2.0, 5.0, 10.0, 20.0, 40.0],
     ));
+    let text: Vec<_> = scores.iter().filter(|s| s.3).collect();
+    common::report(&format!(
+        "with Text: {} of {} pass; without Text: {} of {} pass",
+        text.iter().filter(|s| s.2.passes()).count(),
+        text.len(),
+        passed - text.iter().filter(|s| s.2.passes()).count(),
+        compared - text.len()
+    ));
     for (path, why) in &unrendered {
         common::report(&format!("not rendered: {path}: {why}"));
+    }
+    for (path, score, why) in &known {
+        common::report(&format!(
+            "known difference, left out: {path}: IoU {:.3}, colour {:.1}: {why}",
+            score.iou, score.color
+        ));
     }
     let mut worst = scores.clone();
     worst.sort_by(|a, b| {
         let key = |s: &Score| (s.iou - 0.95).min(0.0) * 100.0 - (s.color - 10.0).max(0.0);
-        key(&a.1).total_cmp(&key(&b.1))
+        key(&a.2).total_cmp(&key(&b.2))
     });
     common::report(
         "worst ten (side by side, ours left, in the temporary wrl-render-worst folder):",
     );
-    for (path, score) in worst.iter().take(10) {
+    for (path, _, score, _) in worst.iter().take(10) {
         common::report(&format!(
             "  {path}: IoU {:.3}, colour {:.1}",
             score.iou, score.color
         ));
     }
-    let plain: Vec<&(String, Score)> = scores
-        .iter()
-        .filter(|(p, _)| !with_text.contains(p))
-        .collect();
-    let plain_passed = plain.iter().filter(|(_, s)| s.passes()).count();
-    let plain_compared = plain.len() + unrendered.len();
     common::report(&format!(
-        "without Text: {plain_passed} of {plain_compared} pass ({:.1} %); target 90 %, floor {:.0} %",
-        100.0 * plain_passed as f64 / plain_compared.max(1) as f64,
+        "{passed} of {compared} pass ({:.1} %); target 90 %, floor {:.0} %",
+        percent(passed, compared),
         100.0 * MIN_AGREEING
     ));
     assert!(
-        plain_passed as f64 >= MIN_AGREEING * plain_compared as f64,
-        "{plain_passed} of {plain_compared} scenes without Text agree with view3dscene; at least {:.0} % must",
+        passed as f64 >= MIN_AGREEING * compared as f64,
+        "{passed} of {compared} scenes agree with view3dscene; at least {:.0} % must",
         100.0 * MIN_AGREEING
     );
 }

@@ -69,6 +69,7 @@ mod fog;
 mod gather;
 mod image;
 mod light;
+mod proximity;
 mod raster;
 mod shade;
 mod texture;
@@ -280,7 +281,7 @@ pub fn render_tessellation(
         }
     }
     let bound = bind::bindables(scene, options.max_places);
-    let mut lights = light::collect(scene, options.max_places);
+    let lights = light::collect(scene, options.max_places);
     let mut textures = texture::Textures::new(options.loader, options.max_texture_pixels);
     let draw = gather::gather(
         (scene, tessellation),
@@ -299,6 +300,31 @@ pub fn render_tessellation(
             draw.bounds(),
             &mut warnings,
         )?,
+    };
+    // Heads-up displays: what ProximitySensors holding the viewer send as the world starts
+    // moves the Transforms routed from them (6.38). The scene is then drawn as so edited.
+    let events = proximity::first_events(scene, &camera, options.max_places);
+    let edited = if events.is_empty() {
+        None
+    } else {
+        let mut edited = scene.clone();
+        for (node, field, value) in events {
+            // An event into a field of another type, or into a Script, changes nothing here.
+            let _ = edited.set_field(node, &field, value);
+        }
+        let moved = vrml_geometry::tessellate(&edited, &options.geometry)?;
+        Some((edited, moved))
+    };
+    let (scene, draw, mut lights) = match &edited {
+        None => (scene, draw, lights),
+        Some((edited, moved)) => {
+            let lights = light::collect(edited, options.max_places);
+            let mut textures = texture::Textures::new(options.loader, options.max_texture_pixels);
+            // What this finds was said already, about the same nodes.
+            let mut said = Vec::new();
+            let draw = gather::gather((edited, moved), options, &lights, &mut textures, &mut said);
+            (edited, draw, lights)
+        }
     };
     // The headlight (6.29), on unless the bound NavigationInfo turns it off.
     let headlight = bound.navigation_info.is_none_or(|nav| {
