@@ -65,11 +65,11 @@ mod background;
 mod bind;
 mod camera;
 mod draw;
+mod events;
 mod fog;
 mod gather;
 mod image;
 mod light;
-mod proximity;
 mod raster;
 mod shade;
 mod texture;
@@ -301,9 +301,10 @@ pub fn render_tessellation(
             &mut warnings,
         )?,
     };
-    // Heads-up displays: what ProximitySensors holding the viewer send as the world starts
-    // moves the Transforms routed from them (6.38). The scene is then drawn as so edited.
-    let events = proximity::first_events(scene, &camera, options.max_places);
+    // The world's first moment: what ProximitySensors holding the viewer and running
+    // TimeSensors send as the world starts (heads-up displays, animations at their first
+    // frame) sets the fields routed from them (`events`). The scene is then drawn as so edited.
+    let events = events::first_events(scene, &camera, options.max_places);
     let edited = if events.is_empty() {
         None
     } else {
