@@ -33,9 +33,63 @@ use vrml_runtime::FileLoader;
 /// The share of compared scenes that must agree (the target).
 const MIN_AGREEING: f64 = 0.9;
 
-/// Scenes where view3dscene knowingly departs from VRML97 and we keep the spec's picture, left
-/// out of the count (each listed in the README's render table with its reason).
-const KNOWN: &[(&str, &str)] = &[];
+/// Scenes where view3dscene departs from VRML97 and we keep the spec's picture, left out of the
+/// count, each with its reason (the README's render section lists them).
+const KNOWN: &[(&str, &str)] = &[
+    (
+        "castle-engine+demo-models/background/background_texture1.wrl",
+        MISSING_PANORAMA,
+    ),
+    (
+        "castle-engine+demo-models/background/background_texture2.wrl",
+        MISSING_PANORAMA,
+    ),
+    (
+        "castle-engine+demo-models/background/background_alpha_tex.wrl",
+        MISSING_PANORAMA,
+    ),
+    (
+        "castle-engine+demo-models/background/background_animate_rotation.wrl",
+        MISSING_PANORAMA,
+    ),
+    (
+        "castle-engine+demo-models/navigation/visibility_limit_2.wrl",
+        MISSING_PANORAMA,
+    ),
+    ("latheefth+FreeWRL/freewrl/tests/26.wrl", MISSING_PANORAMA),
+    (
+        "coin3d+coin/models/io/correct/bug199-ok.wrl",
+        GEOMETRY_AS_CHILD,
+    ),
+    (
+        "coin3d+coin/models/vrml97/sensors/touch_and_fan_in.wrl",
+        GEOMETRY_AS_CHILD,
+    ),
+    (
+        "castle-engine+demo-models/fog/fog_volumetric/exp_x.wrl",
+        VOLUMETRIC_FOG,
+    ),
+    (
+        "castle-engine+demo-models/fog/fog_volumetric/exp_z.wrl",
+        VOLUMETRIC_FOG,
+    ),
+    (
+        "castle-engine+demo-models/fog/fog_volumetric/linear_x.wrl",
+        VOLUMETRIC_FOG,
+    ),
+    (
+        "castle-engine+demo-models/fog/fog_volumetric/linear_z.wrl",
+        VOLUMETRIC_FOG,
+    ),
+    (
+        "castle-engine+demo-models/navigation/castle_extensions/viewpoint_up_down_fields.wrl",
+        "the camera is given by Castle's Viewpoint extension fields `direction` and `up`; VRML97's Viewpoint has `orientation` only (6.53), so the spec's camera looks along -Z",
+    ),
+];
+
+const MISSING_PANORAMA: &str = "the Background's panorama images are not in the corpus; 6.5 leaves a face whose image cannot be read empty, so the sky colours show, where view3dscene paints the face white";
+const GEOMETRY_AS_CHILD: &str = "geometry nodes (Text, Box, Sphere) stand directly in a group's children; only child nodes may (4.6.5, Table 4.3: the resolver warns), so nothing is drawn, where view3dscene draws them as if in a Shape";
+const VOLUMETRIC_FOG: &str = "Castle's Fog extension `volumetric` (fog by height along volumetricDirection); VRML97's Fog (6.19) fogs by distance from the viewer, which is what is drawn";
 
 /// A pixel is background when no channel differs from the background alone by more than this.
 const BACKGROUND: i32 = 4;
