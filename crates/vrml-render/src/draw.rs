@@ -2,7 +2,7 @@
 //! (Appearance resolved: Material, texture, TextureTransform), gathered from the scene's
 //! geometry before any pixel is touched.
 
-use crate::texture::Texture;
+use crate::texture::Mipmapped;
 use glam::{Affine2, Vec2, Vec3};
 
 /// Material (6.27) as the lighting model reads it (4.14).
@@ -86,7 +86,7 @@ pub(crate) struct DrawList {
     pub lines: Vec<Lines>,
     pub points: Vec<Points>,
     pub looks: Vec<Look>,
-    pub textures: Vec<Texture>,
+    pub textures: Vec<Mipmapped>,
     /// For each scope, the indices into the light list of the DirectionalLights in it (the
     /// global lights, PointLight, SpotLight and the headlight, reach every lit shape).
     pub scopes: Vec<Vec<u32>>,

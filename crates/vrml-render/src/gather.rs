@@ -96,7 +96,10 @@ pub(crate) fn gather(
     for (lights, index) in scopes {
         draw.scopes[index] = lights;
     }
-    draw.textures = std::mem::take(&mut textures.list);
+    draw.textures = std::mem::take(&mut textures.list)
+        .into_iter()
+        .map(crate::texture::Mipmapped::new)
+        .collect();
     draw
 }
 

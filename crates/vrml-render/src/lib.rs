@@ -34,7 +34,7 @@
 //! * Textures (Tables 4.5 and 4.6 by component count): ImageTexture PNG, JPEG and GIF (which
 //!   4.6.11.2 recommends) read through the sandboxed [`Loader`] and decoded by the `png`,
 //!   `zune-jpeg` and `gif` crates, PixelTexture, TextureTransform, repeat and clamp, bilinear
-//!   filtering.
+//!   filtering, and mipmaps (trilinear) where a texture is seen smaller than its texels.
 //! * Transparency (Material and texture alpha) blended back to front, by triangle, over the
 //!   opaque picture; lines and points unlit, in their Color, the emissiveColor, or white.
 //! * Background sky and ground gradients and panorama images; Fog, LINEAR and EXPONENTIAL, on
@@ -57,7 +57,10 @@
 //! * Billboard does not turn toward the viewer and LOD draws level 0 (as the geometry crate
 //!   does), so lights inside other LOD levels are left out too.
 //! * Transparent triangles are sorted by their centres, not split where they cross.
-//! * No mipmaps: a texture much finer than the pixels shimmers (supersampling softens it).
+//! * Mipmap levels are picked by the footprint of the sample (isotropic): a texture seen at a
+//!   grazing angle is blurred along the steep direction, as with OpenGL's trilinear filter.
+//! * Events: only what ProximitySensors send at load time is followed (heads-up displays);
+//!   no Script is run, TimeSensors are not started (see `events`).
 
 #![forbid(unsafe_code)]
 

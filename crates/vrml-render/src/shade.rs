@@ -3,7 +3,7 @@
 
 use crate::draw::Look;
 use crate::light::Light;
-use crate::texture::Texture;
+use crate::texture::Mipmapped;
 use glam::{Vec2, Vec3};
 
 /// How RGB and RGBA textures combine with Material.diffuseColor and Color.
@@ -31,6 +31,9 @@ pub(crate) struct Fragment {
     pub color: Option<Vec3>,
     /// Texture coordinates, if the geometry has them.
     pub tex_coord: Option<Vec2>,
+    /// How the texture coordinates change from this sample to the next one right and below
+    /// (the sample's footprint on the texture, which picks the mipmap level), if known.
+    pub tex_step: Option<[Vec2; 2]>,
 }
 
 /// What the whole picture shares.
@@ -38,7 +41,7 @@ pub(crate) struct Shading<'a> {
     pub lights: &'a [Light],
     /// Lights that reach every lit shape.
     pub global: &'a [u32],
-    pub textures: &'a [Texture],
+    pub textures: &'a [Mipmapped],
     pub texture_mode: TextureMode,
     /// Ambient light that every lit shape receives besides its lights' (0 in VRML97, which has
     /// no global ambient term; Castle uses 0.2).
@@ -52,12 +55,19 @@ impl Shading<'_> {
         let texel = match (look.texture, f.tex_coord) {
             (Some(t), Some(st)) => {
                 let texture = &self.textures[t];
-                let st = look.texture_transform.transform_point2(st);
-                Some((texture.sample(st), texture.components))
+                let base = texture.base();
+                let transform = look.texture_transform;
+                let st = transform.transform_point2(st);
+                let size = Vec2::new(base.width as f32, base.height as f32);
+                let footprint = f.tex_step.map_or(0.0, |[dx, dy]| {
+                    let across = |d: Vec2| (transform.transform_vector2(d) * size).length();
+                    across(dx).max(across(dy))
+                });
+                Some((texture.sample(st, footprint), base.components))
             }
             (Some(t), None) => {
                 let texture = &self.textures[t];
-                Some((texture.sample(Vec2::ZERO), texture.components))
+                Some((texture.sample(Vec2::ZERO, 0.0), texture.base().components))
             }
             (None, _) => None,
         };
@@ -117,6 +127,7 @@ impl Shading<'_> {
 mod tests {
     use super::*;
     use crate::draw::Material;
+    use crate::texture::Texture;
 
     fn fragment(normal: Vec3) -> Fragment {
         Fragment {
@@ -125,6 +136,7 @@ mod tests {
             to_eye: Vec3::Z,
             color: None,
             tex_coord: None,
+            tex_step: None,
         }
     }
 
@@ -166,7 +178,7 @@ mod tests {
             repeat_t: true,
         };
         let lights = [Light::headlight(Vec3::NEG_Z)];
-        let textures = [texture];
+        let textures = [Mipmapped::new(texture)];
         let mut shading = Shading {
             lights: &lights,
             global: &[0],

@@ -69,7 +69,7 @@ pub(crate) fn transparent_looks(frame: &Frame) -> Vec<bool> {
             let material = look.material.is_some_and(|m| m.transparency > 0.0);
             let texture = look
                 .texture
-                .is_some_and(|t| frame.shading.textures[t].has_alpha());
+                .is_some_and(|t| frame.shading.textures[t].base().has_alpha());
             material || texture
         })
         .collect()

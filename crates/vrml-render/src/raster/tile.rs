@@ -211,14 +211,30 @@ impl Context<'_> {
         }
         let color = (m.colors.len() == m.positions.len())
             .then(|| m.colors[i0] * w0 + m.colors[i1] * w1 + m.colors[i2] * w2);
-        let tex_coord = (m.tex_coords.len() == m.positions.len())
-            .then(|| m.tex_coords[i0] * w0 + m.tex_coords[i1] * w1 + m.tex_coords[i2] * w2);
+        let textured = m.tex_coords.len() == m.positions.len();
+        let tex_coord =
+            textured.then(|| m.tex_coords[i0] * w0 + m.tex_coords[i1] * w1 + m.tex_coords[i2] * w2);
+        // The footprint of the sample on the texture: where the rays through the next samples
+        // meet the triangle's plane (not clamped to the triangle, so edges do not shrink it).
+        let tex_step = (textured && draw.looks[m.look].texture.is_some())
+            .then(|| {
+                let st = |x: f32, y: f32| {
+                    let dir = self.frame.projection.ray(x, y);
+                    plane_weights(eye, dir, p0, p1, p2).map(|[a, b, c]| {
+                        m.tex_coords[i0] * a + m.tex_coords[i1] * b + m.tex_coords[i2] * c
+                    })
+                };
+                let here = st(x, y)?;
+                Some([st(x + 1.0, y)? - here, st(x, y + 1.0)? - here])
+            })
+            .flatten();
         let fragment = Fragment {
             position,
             normal,
             to_eye: (eye - position).normalize_or_zero(),
             color,
             tex_coord,
+            tex_step,
         };
         let scope = draw.scopes.get(m.scope).map_or(&[][..], Vec::as_slice);
         let (c, a) = self
@@ -289,6 +305,22 @@ fn barycentric(eye: Vec3, dir: Vec3, p0: Vec3, p1: Vec3, p2: Vec3) -> [f32; 3] {
         return [1.0 / 3.0; 3];
     }
     [1.0 - u - v, u, v]
+}
+
+/// The weights of the triangle's corners at the point where the ray from `eye` along `dir`
+/// meets the triangle's plane, inside the triangle or not; `None` when the ray runs along it.
+fn plane_weights(eye: Vec3, dir: Vec3, p0: Vec3, p1: Vec3, p2: Vec3) -> Option<[f32; 3]> {
+    let (e1, e2) = (p1 - p0, p2 - p0);
+    let pv = dir.cross(e2);
+    let det = e1.dot(pv);
+    if det.abs() < f32::MIN_POSITIVE || !det.is_finite() {
+        return None;
+    }
+    let inv = 1.0 / det;
+    let tv = eye - p0;
+    let u = tv.dot(pv) * inv;
+    let v = dir.dot(tv.cross(e1)) * inv;
+    (u.is_finite() && v.is_finite()).then_some([1.0 - u - v, u, v])
 }
 
 /// Rasterize one screen triangle inside `rect` (sample indices, ends excluded): exact integer

@@ -58,6 +58,84 @@ impl Texture {
     }
 }
 
+/// A texture and its mipmap chain (each level half the size of the one before, down to 1 x 1,
+/// each texel the alpha-weighted mean of the 2 x 2 texels it covers): a texture seen smaller
+/// than its texels is filtered between the two levels nearest its footprint (trilinear), as
+/// OpenGL browsers draw it, instead of shimmering. The spec leaves filtering open (9.5).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Mipmapped {
+    /// Level 0 is the texture itself.
+    pub levels: Vec<Texture>,
+}
+
+impl Mipmapped {
+    pub fn new(base: Texture) -> Self {
+        let mut levels = vec![base];
+        while let Some(last) = levels.last()
+            && (last.width > 1 || last.height > 1)
+        {
+            let next = half(last);
+            levels.push(next);
+        }
+        Mipmapped { levels }
+    }
+
+    pub fn base(&self) -> &Texture {
+        &self.levels[0]
+    }
+
+    /// The colour at `st` for a sample whose footprint spans `footprint` texels of level 0
+    /// (1 or less: the texture itself, bilinearly).
+    pub fn sample(&self, st: Vec2, footprint: f32) -> Vec4 {
+        let lod = if footprint > 1.0 && footprint.is_finite() {
+            footprint.log2().min((self.levels.len() - 1) as f32)
+        } else {
+            0.0
+        };
+        let level = lod.floor() as usize;
+        let f = lod - level as f32;
+        let a = self.levels[level].sample(st);
+        match self.levels.get(level + 1) {
+            Some(next) if f > 0.0 => a.lerp(next.sample(st), f),
+            _ => a,
+        }
+    }
+}
+
+/// The next mipmap level of `t`: half as wide and high (at least 1), each texel the mean of
+/// the texels it covers, colours weighted by their alpha.
+fn half(t: &Texture) -> Texture {
+    let (w, h) = (t.width as usize, t.height as usize);
+    let (w2, h2) = ((w / 2).max(1), (h / 2).max(1));
+    let mut texels = Vec::with_capacity(w2 * h2);
+    for y in 0..h2 {
+        for x in 0..w2 {
+            let (mut sum, mut alpha, mut n) = ([0u32; 3], 0u32, 0u32);
+            for sy in (2 * y)..(2 * y + 2).min(h) {
+                for sx in (2 * x)..(2 * x + 2).min(w) {
+                    let p = t.texels[sy * w + sx];
+                    let a = p[3] as u32;
+                    for k in 0..3 {
+                        sum[k] += p[k] as u32 * a;
+                    }
+                    alpha += a;
+                    n += 1;
+                }
+            }
+            let c = |k: usize| sum[k].checked_div(alpha).unwrap_or(0) as u8;
+            texels.push([c(0), c(1), c(2), ((alpha + n / 2) / n) as u8]);
+        }
+    }
+    Texture {
+        width: w2 as u32,
+        height: h2 as u32,
+        components: t.components,
+        texels,
+        repeat_s: t.repeat_s,
+        repeat_t: t.repeat_t,
+    }
+}
+
 /// The two texel indices along one axis of `n` texels around coordinate `c`, and the weight of
 /// the second. Texel i has its centre at (i + 0.5) / n. Repeat wraps the coordinate (and the
 /// neighbour across the edge); clamp holds it in [0, 1] and the neighbours inside the image
@@ -132,6 +210,26 @@ mod tests {
             (half - Vec4::new(1.0, 1.0, 1.0, 0.5)).length() < 1e-6,
             "{half}"
         );
+    }
+
+    #[test]
+    fn mipmaps_average_down_to_one_texel_and_filter_by_footprint() {
+        let t = Texture {
+            width: 4,
+            height: 2,
+            components: 3,
+            texels: [[0, 0, 0, 255], [255, 255, 255, 255]].repeat(4),
+            repeat_s: true,
+            repeat_t: true,
+        };
+        let m = Mipmapped::new(t);
+        let sizes: Vec<(u32, u32)> = m.levels.iter().map(|l| (l.width, l.height)).collect();
+        assert_eq!(sizes, [(4, 2), (2, 1), (1, 1)]);
+        // Black and white stripes one texel wide: grey once a sample spans two texels.
+        assert_eq!(m.sample(Vec2::new(0.125, 0.5), 1.0).x, 0.0);
+        assert!((m.sample(Vec2::new(0.125, 0.5), 2.0).x - 0.5).abs() < 0.01);
+        assert!((m.sample(Vec2::new(0.125, 0.5), 1000.0).x - 0.5).abs() < 0.01);
+        assert_eq!(m.sample(Vec2::new(0.125, 0.5), f32::NAN).x, 0.0);
     }
 
     #[test]
