@@ -186,3 +186,50 @@ fn errors_in_the_scene_and_unwritable_outputs() {
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("cannot write"), "{}", stderr(&out));
 }
+
+#[test]
+fn inline_worlds_are_drawn_and_an_inlined_file_with_errors_leaves_its_inline_out() {
+    // The Inline's world is drawn (vrml_runtime::inline grafts it): the same picture as the
+    // golden test's.
+    let image = render(
+        &fixture("inline-texture.wrl"),
+        "inline.png",
+        &["--size", "160x120"],
+    );
+    let golden =
+        Image::read_png(&std::fs::read(fixture("inline-texture.expected.png")).unwrap()).unwrap();
+    assert_eq!(image, golden);
+
+    let dir = temp("inline-errors");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("broken.wrl"),
+        "#VRML V2.0 utf8\nShape { geometry Box { size 1 } }\n",
+    )
+    .unwrap();
+    let main = dir.join("main.wrl");
+    std::fs::write(
+        &main,
+        "#VRML V2.0 utf8\nInline { url \"broken.wrl\" }\nShape { appearance Appearance { material Material { } } geometry Sphere { } }\n",
+    )
+    .unwrap();
+    let png = dir.join("main.png");
+    let out = wrl(&[
+        "render",
+        &main.to_string_lossy(),
+        "-o",
+        &png.to_string_lossy(),
+        "--size",
+        "40x30",
+    ]);
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("broken.wrl:2:"),
+        "the error names the inlined file: {err}"
+    );
+    assert!(err.contains("without the Inline worlds"), "{err}");
+    // The rest is drawn: the sphere in the middle.
+    let image = Image::read_png(&std::fs::read(&png).expect("the PNG was written")).unwrap();
+    assert_ne!(image.pixel(20, 15), [0, 0, 0]);
+}
