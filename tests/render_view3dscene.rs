@@ -151,6 +151,49 @@ fn castle_framing(bounds: Option<[glam::Vec3; 2]>) -> Camera {
     camera
 }
 
+/// The world box of everything drawn as Castle Game Engine computes it: each shape's box in its
+/// own coordinates, its eight corners carried into the world (TBox3D.Transform), so that a
+/// rotated shape counts with the box around its turned box, not around its points.
+fn castle_bounds(
+    scene: &vrml_runtime::Scene,
+    tessellation: &vrml_geometry::Tessellation,
+) -> Option<[glam::Vec3; 2]> {
+    let mut out: Option<[glam::Vec3; 2]> = None;
+    let mut add = |p: glam::Vec3| {
+        if p.is_finite() {
+            out = Some(match out {
+                None => [p, p],
+                Some([a, b]) => [a.min(p), b.max(p)],
+            });
+        }
+    };
+    for instance in &tessellation.instances {
+        let mesh = &tessellation.meshes[instance.mesh.index()];
+        if scene.node(mesh.node).type_name() == "Extrusion" {
+            // Castle's Extrusion box holds its points in world space (tight).
+            for &p in &mesh.positions {
+                add(instance.world.transform_point3(glam::Vec3::from(p)));
+            }
+            continue;
+        }
+        let mut points = mesh.positions.iter().map(|&p| glam::Vec3::from(p));
+        let Some(first) = points.next() else {
+            continue;
+        };
+        let (min, max) = points.fold((first, first), |(a, b), p| (a.min(p), b.max(p)));
+        for corner in 0..8 {
+            let pick = |bit: usize, lo: f32, hi: f32| if corner & bit == 0 { lo } else { hi };
+            let local = glam::Vec3::new(
+                pick(1, min.x, max.x),
+                pick(2, min.y, max.y),
+                pick(4, min.z, max.z),
+            );
+            add(instance.world.transform_point3(local));
+        }
+    }
+    out
+}
+
 /// FNV-1a over the bytes: the cache key of view3dscene's picture of a file.
 fn fnv(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf29ce484222325u64, |h, &b| {
@@ -235,16 +278,7 @@ fn ours(file: &Path, width: u32, height: u32) -> Result<(Image, Image, usize), S
         .walk()
         .any(|v| scene.node(v.node).type_name() == "Viewpoint");
     if !has_viewpoint {
-        // The world box of everything drawn, inlined files included, from a 1-pixel render.
-        let probe = Options {
-            width: 1,
-            height: 1,
-            ..options.clone()
-        };
-        let bounds = vrml_render::render_tessellation(&scene, &tessellation, &probe)
-            .map_err(|e| e.to_string())?
-            .bounds;
-        options.camera = Some(castle_framing(bounds));
+        options.camera = Some(castle_framing(castle_bounds(&scene, &tessellation)));
     }
     let rendered = vrml_render::render_tessellation(&scene, &tessellation, &options)
         .map_err(|e| e.to_string())?;
