@@ -278,7 +278,22 @@ fn ours(file: &Path, width: u32, height: u32) -> Result<(Image, Image, usize), S
         .walk()
         .any(|v| scene.node(v.node).type_name() == "Viewpoint");
     if !has_viewpoint {
-        options.camera = Some(castle_framing(castle_bounds(&scene, &tessellation)));
+        // view3dscene frames the box of the scene as its first events leave it (a heads-up
+        // display moved to the viewer, a PROTO turned by a ProximitySensor), seen from the
+        // default viewer.
+        let set = vrml_render::first_events(&scene, &Camera::default(), options.max_places);
+        let bounds = if set.is_empty() {
+            castle_bounds(&scene, &tessellation)
+        } else {
+            let mut edited = scene.clone();
+            for (node, field, value) in set {
+                let _ = edited.set_field(node, &field, value);
+            }
+            let moved =
+                vrml_geometry::tessellate(&edited, &options.geometry).map_err(|e| e.to_string())?;
+            castle_bounds(&edited, &moved)
+        };
+        options.camera = Some(castle_framing(bounds));
     }
     let rendered = vrml_render::render_tessellation(&scene, &tessellation, &options)
         .map_err(|e| e.to_string())?;

@@ -22,8 +22,24 @@ use vrml_runtime::{FieldValue, NodeId, NodeKind, Scene};
 /// Most events followed (the cascade of a real scene is a few hundred at most).
 const MAX_EVENTS: usize = 100_000;
 
-/// The fields the first events set: `(node, field, value)`, in the order they arrive.
-pub(crate) fn first_events(
+/// The fields that the world's first events set, seen from `camera` (at most `max_places`
+/// places of `scene` walked): `(node, field, value)` in the order the events arrive. Setting
+/// them with [`Scene::set_field`] gives the scene [`render`](crate::render) draws.
+///
+/// ```
+/// let text = "#VRML V2.0 utf8
+/// DEF S ProximitySensor { size 100 100 100 }
+/// DEF HUD Transform { }
+/// ROUTE S.position_changed TO HUD.set_translation";
+/// let scene = vrml_runtime::resolve(&vrml_parser::parse(text).unwrap(), &Default::default())
+///     .unwrap()
+///     .scene;
+/// let camera = vrml_render::Camera::default(); // at (0, 0, 10)
+/// let set = vrml_render::first_events(&scene, &camera, 1000);
+/// let hud = scene.find_def("HUD").unwrap();
+/// assert_eq!(set, [(hud, "translation".to_string(), vrml_runtime::FieldValue::SFVec3f([0.0, 0.0, 10.0]))]);
+/// ```
+pub fn first_events(
     scene: &Scene,
     camera: &Camera,
     max_places: usize,

@@ -80,6 +80,7 @@ mod threads;
 mod traverse;
 
 pub use camera::{Camera, ViewpointChoice};
+pub use events::first_events;
 /// The math types of [`Camera`] and [`Rendered::bounds`].
 pub use glam;
 pub use image::Image;
