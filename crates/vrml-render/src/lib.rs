@@ -257,7 +257,8 @@ pub struct Stats {
     pub textures: usize,
 }
 
-/// Render `scene` into a picture.
+/// Render `scene` into a picture. Inline worlds are drawn when `vrml_runtime::inline` has
+/// grafted them into the scene (pass its `Resolved::sources` as [`Options::sources`]).
 pub fn render(scene: &Scene, options: &Options) -> Result<Rendered, RenderError> {
     samples_per_axis(options)?;
     let tessellation = vrml_geometry::tessellate(scene, &options.geometry)?;
