@@ -180,7 +180,12 @@ fn castle_bounds(
         let Some(first) = points.next() else {
             continue;
         };
-        let (min, max) = points.fold((first, first), |(a, b), p| (a.min(p), b.max(p)));
+        let (mut min, mut max) = points.fold((first, first), |(a, b), p| (a.min(p), b.max(p)));
+        let geometry = scene.node(mesh.node);
+        if geometry.type_name() == "Text" {
+            // Castle's box of a Text is its layout, not its ink (Text_LocalBoundingBox).
+            [min, max] = castle_text_box(scene, geometry, min, max);
+        }
         for corner in 0..8 {
             let pick = |bit: usize, lo: f32, hi: f32| if corner & bit == 0 { lo } else { hi };
             let local = glam::Vec3::new(
@@ -192,6 +197,54 @@ fn castle_bounds(
         }
     }
     out
+}
+
+/// Castle's box of a Text node (Text_LocalBoundingBox): along x the widest line (here the
+/// ink's extent) placed by the major justification; along y whole lines of `size * spacing`,
+/// by the minor justification, the first baseline at 0 for FIRST lowered by the font's
+/// descender (DejaVu: 0.236 of a font height of 1.164 em).
+fn castle_text_box(
+    scene: &vrml_runtime::Scene,
+    text: &vrml_runtime::Node,
+    min: glam::Vec3,
+    max: glam::Vec3,
+) -> [glam::Vec3; 2] {
+    let lines = text
+        .field("string")
+        .and_then(|v| v.as_str_slice())
+        .map_or(1, |s| s.len().max(1)) as f32;
+    let style = text
+        .field("fontStyle")
+        .and_then(|v| v.as_node())
+        .map(|id| scene.node(id));
+    let number = |name: &str, default: f32| {
+        style
+            .and_then(|s| s.field(name))
+            .and_then(|v| v.as_f32())
+            .unwrap_or(default)
+    };
+    let (size, spacing) = (number("size", 1.0), number("spacing", 1.0));
+    let justify: Vec<String> = style
+        .and_then(|s| s.field("justify"))
+        .and_then(|v| v.as_str_slice())
+        .map_or_else(Vec::new, <[String]>::to_vec);
+    let major = justify.first().map_or("BEGIN", String::as_str);
+    let minor = justify.get(1).map_or("FIRST", String::as_str);
+    let width = max.x - min.x;
+    let (x0, x1) = match major {
+        "MIDDLE" => (-width / 2.0, width / 2.0),
+        "END" => (-width, 0.0),
+        _ => (0.0, max.x.max(0.0)),
+    };
+    let line = size * spacing;
+    let descend = size * 0.236 / 1.164 * spacing;
+    let (y0, y1) = match minor {
+        "BEGIN" => (-lines * line, 0.0),
+        "END" => (0.0, lines * line),
+        "MIDDLE" => (min.y, max.y),
+        _ => (-(lines - 1.0) * line - descend, line - descend),
+    };
+    [glam::Vec3::new(x0, y0, 0.0), glam::Vec3::new(x1, y1, 0.0)]
 }
 
 /// FNV-1a over the bytes: the cache key of view3dscene's picture of a file.
