@@ -11,10 +11,10 @@
 use crate::io::{Input, InputArgs};
 use crate::report::{ReportArgs, Reporter};
 use crate::resolve::{ResolveArgs, loader, location, resolve, resolve_world};
+use crate::tessellate::{Failure, GeometryArgs, release, tessellate};
 use crate::{Outcome, io};
 use std::path::Path;
 use vrml_export::gltf::Container;
-use vrml_parser::{Code, Severity};
 use vrml_runtime::{Diagnostic, Resolved};
 use vrml_x3d::Encoding;
 
@@ -35,12 +35,9 @@ pub struct Args {
     /// expand`) instead of the scene as written (PROTOs, DEF/USE, ROUTEs and comments kept).
     #[arg(long)]
     expand: bool,
-    /// Mesh formats: facets around the axis of Cone, Cylinder and Sphere.
-    #[arg(long, value_name = "N", default_value_t = vrml_geometry::Options::default().segments)]
-    segments: u32,
-    /// Mesh formats: latitude bands of a Sphere.
-    #[arg(long, value_name = "N", default_value_t = vrml_geometry::Options::default().stacks)]
-    stacks: u32,
+    /// Mesh formats: how to tessellate.
+    #[command(flatten)]
+    geometry: GeometryArgs,
     #[command(flatten)]
     input: InputArgs,
     #[command(flatten)]
@@ -165,13 +162,8 @@ pub fn run(args: &Args) -> Outcome {
     }
 }
 
-/// Tessellate the resolved scene and write it in a mesh format.
-///
-/// A plain input file (not standard input, not gzip, UTF-8 as it is) does not keep its text
-/// while the meshes are built and written: after resolving, the text serves only to show the
-/// source lines of warnings, and for a big mesh it is the largest thing in memory. It is read
-/// again at the end if there are warnings to show (without source lines if the file changed
-/// in between).
+/// Tessellate the resolved scene and write it in a mesh format. The input's text is let go
+/// of meanwhile ([`release`]).
 fn write_mesh(
     args: &Args,
     format: Mesh,
@@ -180,59 +172,24 @@ fn write_mesh(
     resolved: &Resolved,
     reporter: &mut Reporter,
 ) -> Outcome {
-    let plain = input.name != "<stdin>" && !input.gzip && input.not_utf8.is_none();
-    let length = input.text.len();
-    if plain {
-        input.text = String::new();
-    }
+    let released = release(input);
     let input = &*input;
     let mut warnings: Vec<Diagnostic> = Vec::new();
     let show = |reporter: &mut Reporter, warnings: &[Diagnostic]| {
-        if warnings.is_empty() {
-            return;
+        if !warnings.is_empty() {
+            let text = released.text(input, parse);
+            reporter.report((&input.name, &text), &resolved.sources, warnings);
         }
-        let again;
-        let text = if plain {
-            // Quietly: the file was read once already; an error now only loses the source
-            // lines.
-            again = std::fs::read(&input.name)
-                .ok()
-                .and_then(|bytes| vrml_parser::decode_owned(bytes, parse).ok())
-                .map(|d| d.text.into_owned())
-                .filter(|t| t.len() == length)
-                .unwrap_or_default();
-            again.as_str()
-        } else {
-            input.text.as_str()
-        };
-        reporter.report((&input.name, text), &resolved.sources, warnings);
     };
     let scene = &resolved.scene;
-    let geometry_options = vrml_geometry::Options {
-        segments: args.segments,
-        stacks: args.stacks,
-        ..vrml_geometry::Options::default()
-    };
-    let tessellation = match vrml_geometry::tessellate(scene, &geometry_options) {
+    let tessellation = match tessellate(scene, &args.geometry) {
         Ok(t) => t,
-        Err(e) => {
-            let location = match &e {
-                vrml_geometry::Error::TooManyPrimitives { location, .. } => *location,
-                vrml_geometry::Error::TooManyPlaces { .. } => None,
-            };
-            match location {
-                Some(location) => {
-                    let d = Diagnostic {
-                        severity: Severity::Error,
-                        code: Code::Limit,
-                        message: e.to_string(),
-                        location,
-                        labels: Vec::new(),
-                    };
-                    show(reporter, std::slice::from_ref(&d));
-                }
-                None => eprintln!("{}: error: {e}", input.name),
-            }
+        Err(Failure::At(d)) => {
+            show(reporter, std::slice::from_ref(&d));
+            return Outcome::Errors;
+        }
+        Err(Failure::Scene(message)) => {
+            eprintln!("{}: error: {message}", input.name);
             return Outcome::Errors;
         }
     };

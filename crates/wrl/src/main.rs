@@ -17,6 +17,7 @@ mod report;
 mod resolve;
 mod set;
 mod stats;
+mod tessellate;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

@@ -5,11 +5,11 @@
 use crate::io::{InputArgs, Output};
 use crate::report::{ReportArgs, Reporter};
 use crate::resolve::{ResolveArgs, resolve_world};
+use crate::tessellate::{Failure, GeometryArgs, release, tessellate};
 use crate::{Outcome, io};
 use std::collections::BTreeMap;
-use vrml_geometry::{Error, Tessellation};
-use vrml_parser::{Code, Severity};
-use vrml_runtime::{Diagnostic, Scene};
+use vrml_geometry::Tessellation;
+use vrml_runtime::Scene;
 
 /// Arguments of `wrl stats`.
 #[derive(clap::Args)]
@@ -21,17 +21,8 @@ pub struct Args {
     /// `skipped` (type, reason, places) and `warnings`.
     #[arg(long)]
     json: bool,
-    /// Facets around the axis of Cone, Cylinder and Sphere.
-    #[arg(long, value_name = "N", default_value_t = vrml_geometry::Options::default().segments)]
-    segments: u32,
-    /// Latitude bands of a Sphere.
-    #[arg(long, value_name = "N", default_value_t = vrml_geometry::Options::default().stacks)]
-    stacks: u32,
-    /// Choose LOD levels by their distance from the Viewpoint bound at load time (the first
-    /// in file order, or the default viewer at 0 0 10), as a browser would show the scene
-    /// first; without it, every LOD draws level 0, its most detailed.
-    #[arg(long)]
-    lod_from_viewpoint: bool,
+    #[command(flatten)]
+    geometry: GeometryArgs,
     #[command(flatten)]
     input: InputArgs,
     #[command(flatten)]
@@ -42,7 +33,7 @@ pub struct Args {
 pub fn run(args: &Args) -> Outcome {
     let options = args.input.options();
     let mut reporter = Reporter::new(&ReportArgs::default());
-    let input = match io::read(&args.file, &options, &mut reporter) {
+    let mut input = match io::read(&args.file, &options, &mut reporter) {
         Ok(input) => input,
         Err(outcome) => return outcome,
     };
@@ -63,45 +54,36 @@ pub fn run(args: &Args) -> Outcome {
     // an inlined file are errors of the scene.
     let all = found.iter().chain(&resolved.warnings).chain(&inlined);
     reporter.report(main, &resolved.sources, all);
+    let found_count = found.len();
     if inlined.iter().any(|d| d.is_error()) {
         return Outcome::Errors;
     }
-    let mut geometry_options = vrml_geometry::Options {
-        segments: args.segments,
-        stacks: args.stacks,
-        ..vrml_geometry::Options::default()
-    };
-    if args.lod_from_viewpoint {
-        let viewer = vrml_geometry::bound_viewpoint(&resolved.scene, geometry_options.max_places);
-        // 6.53: the default viewer stands at (0, 0, 10).
-        geometry_options.viewer = Some(viewer.unwrap_or([0.0, 0.0, 10.0]));
-    }
-    let tessellation = match vrml_geometry::tessellate(&resolved.scene, &geometry_options) {
+    // As in `wrl convert`: the tree and the text are let go of while the meshes are built.
+    drop(document);
+    drop(found);
+    let released = release(&mut input);
+    let tessellation = match tessellate(&resolved.scene, &args.geometry) {
         Ok(t) => t,
-        Err(e) => {
-            let location = match &e {
-                Error::TooManyPrimitives { location, .. } => *location,
-                Error::TooManyPlaces { .. } => None,
-            };
-            match location {
-                Some(location) => {
-                    let d = Diagnostic {
-                        severity: Severity::Error,
-                        code: Code::Limit,
-                        message: e.to_string(),
-                        location,
-                        labels: Vec::new(),
-                    };
-                    reporter.report(main, &resolved.sources, [&d]);
-                }
-                None => eprintln!("{}: error: {e}", input.name),
-            }
+        Err(Failure::At(d)) => {
+            let text = released.text(&input, &options);
+            reporter.report((&input.name, &text), &resolved.sources, [&d]);
+            return Outcome::Errors;
+        }
+        Err(Failure::Scene(message)) => {
+            eprintln!("{}: error: {message}", input.name);
             return Outcome::Errors;
         }
     };
-    reporter.report(main, &resolved.sources, &tessellation.warnings);
+    if !tessellation.warnings.is_empty() {
+        let text = released.text(&input, &options);
+        reporter.report(
+            (&input.name, &text),
+            &resolved.sources,
+            &tessellation.warnings,
+        );
+    }
     let warnings =
-        found.len() + resolved.warnings.len() + inlined.len() + tessellation.warnings.len();
+        found_count + resolved.warnings.len() + inlined.len() + tessellation.warnings.len();
     let text = if args.json {
         json(&input.name, &resolved.scene, &tessellation, warnings)
     } else {

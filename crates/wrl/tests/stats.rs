@@ -378,3 +378,20 @@ fn lod_levels_follow_the_bound_viewpoint_on_request() {
     // No Viewpoint: the default viewer at 0 0 10 is exactly at the range, which takes level 1.
     assert_eq!(run("lod-default.wrl", lod, true), 2);
 }
+
+/// Geometry warnings name the place and show the source line, although `stats` lets go of
+/// the text while it tessellates (it reads the file again to show them).
+#[test]
+fn geometry_warnings_show_their_source_line() {
+    let path = temp("bad-index.wrl");
+    let body = "Shape { geometry IndexedFaceSet {\n  coord Coordinate { point [ 0 0 0, 1 0 0, 1 1 0 ] }\n  coordIndex [ 0 1 7 -1 ] } }";
+    std::fs::write(&path, format!("#VRML V2.0 utf8\n{body}\n")).unwrap();
+    let out = wrl(&["stats", "--json", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(0));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("bad-index.wrl:"), "{stderr}");
+    assert!(
+        stderr.contains("2 | Shape { geometry IndexedFaceSet {"),
+        "the source line: {stderr}"
+    );
+}
