@@ -18,10 +18,12 @@ const SCENES: &[&str] = &[
     "fixtures/resolve/route-rewiring.wrl",
     "fixtures/resolve/script-in-proto.wrl",
     "fixtures/resolve/def-scopes.wrl",
+    "fixtures/resolve/hidden-kinds.wrl",
     "../shared/corpus/castle-engine+demo-models/prototypes/proto_nested.wrl",
     "../shared/corpus/castle-engine+demo-models/prototypes/proto_named.wrl",
     "../shared/corpus/castle-engine+demo-models/prototypes/proto_nodes.wrl",
     "../shared/corpus/castle-engine+demo-models/prototypes/proto_ultra_simple.wrl",
+    "../shared/corpus/castle-engine+demo-models/prototypes/proto_other.wrl",
     "../shared/corpus/castle-engine+demo-models/prototypes/extern_proto_routes.wrl",
     "../shared/corpus/bradenmcd+openvrml/models/AnimatedSphere.wrl",
 ];

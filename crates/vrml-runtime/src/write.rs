@@ -7,7 +7,7 @@
 //! up front; numbers are formatted straight into it by the shared encoders of
 //! `vrml_parser::write`, without allocating.
 
-use crate::nodes::{self, NodeInterface};
+use crate::nodes::{self, NodeClass, NodeInterface};
 use crate::scene::{Declaration, Kept, Node, NodeId, NodeKind, Scene};
 use crate::value::{FieldValue, Image};
 use std::borrow::Cow;
@@ -78,7 +78,14 @@ pub struct WriteOptions {
 /// the choices of a `Switch` that shows none (`whichChoice -1`, its default, so the Switch reads
 /// back as an ordinary one and writes the same). It gets no name: nothing refers to it. A ROUTE
 /// end that is neither a root, nor below one, nor hidden goes there too, so that every ROUTE
-/// has its nodes.
+/// has its nodes. `choice` holds children nodes only (Table 4.3), so a hidden node of another
+/// type stands in a holder of its own that gives it a field of its type: a geometry in
+/// `Shape { geometry … }`; an Appearance in `Shape { appearance … }`; a Material, texture or
+/// TextureTransform in `Shape { appearance Appearance { material … } }` (`texture`,
+/// `textureTransform`); a Coordinate, Color, Normal or TextureCoordinate in
+/// `Shape { geometry IndexedFaceSet { coord … } }` (`color`, `normal`, `texCoord`), which has
+/// no faces; a FontStyle in `Shape { geometry Text { fontStyle … } }`, which has no strings; an
+/// AudioClip in `Sound { source … }`. Nothing of them is shown or heard: the Switch shows none.
 ///
 /// # Limits
 /// Node ids outside [`Scene::nodes`] are left out (NULL in an SFNode, skipped in an MFNode,
@@ -105,7 +112,7 @@ pub fn write_to(
     out.push_str("#VRML V2.0 utf8\n");
     let mut printer = Printer {
         plan: &plan,
-        written: vec![false; scene.nodes.len() + 1],
+        written: vec![false; plan.len()],
         out,
         tasks: Vec::new(),
         sink,
@@ -126,8 +133,8 @@ pub fn write_to(
             push_externproto(&mut printer.out, &scene.extern_protos[i]);
         }
     }
-    if printer.plan.switch.is_some() {
-        printer.run(Task::Node(printer.plan.switch_id(), Level(0)));
+    if let Some(switch) = printer.plan.switch {
+        printer.run(Task::Node(switch, Level(0)));
     }
     let Printer {
         mut out,
@@ -211,9 +218,12 @@ impl Entry<'_> {
 struct Plan<'a> {
     scene: &'a Scene,
     keep_defaults: bool,
-    /// The `Switch` that holds the hidden nodes, as node `scene.nodes.len()`.
-    switch: Option<Node>,
-    /// The DEF name of each node (the switch included), if it gets one.
+    /// Nodes the printer makes up, as nodes `scene.nodes.len()..`: the `Switch` that holds
+    /// the hidden nodes and the holders that give a hidden node a field of its type.
+    made: Vec<Node>,
+    /// The hidden nodes' `Switch`, one of [`Plan::made`].
+    switch: Option<NodeId>,
+    /// The DEF name of each node (the made ones included), if it gets one.
     names: Vec<Option<String>>,
     /// Bytes the output is expected to take.
     size: usize,
@@ -229,8 +239,9 @@ impl<'a> Plan<'a> {
         let mut plan = Plan {
             scene,
             keep_defaults: options.keep_defaults,
+            made: Vec::new(),
             switch: None,
-            names: vec![None; n + 1],
+            names: vec![None; n],
             size: 64,
             extern_before: Vec::new(),
         };
@@ -309,24 +320,24 @@ impl<'a> Plan<'a> {
         plan.extern_before.push(uses);
         if !choice.is_empty() {
             plan.size += 32 + 16 * choice.len();
-            plan.switch = nodes::builtin("Switch").map(|iface| Node {
-                type_name: Cow::Borrowed(iface.name),
-                kind: NodeKind::Builtin(iface),
-                name: None,
-                fields: vec![
-                    crate::scene::Field {
-                        name: Cow::Borrowed("choice"),
-                        value: FieldValue::MFNode(choice),
-                    },
-                    crate::scene::Field {
-                        name: Cow::Borrowed("whichChoice"),
-                        value: FieldValue::SFInt32(-1),
-                    },
-                ],
-                location: None,
-                extensions: Vec::new(),
-            });
+            // A hidden node that is not a children node (a Material after the first node of a
+            // PROTO body) may not stand in `choice` (Table 4.3): it goes into a holder whose
+            // fields give it a place of its type, one holder per node.
+            let choice: Vec<NodeId> = choice.into_iter().map(|id| plan.hold(id)).collect();
+            let mut switch = made_node("Switch");
+            switch.fields = vec![
+                crate::scene::Field {
+                    name: Cow::Borrowed("choice"),
+                    value: FieldValue::MFNode(choice),
+                },
+                crate::scene::Field {
+                    name: Cow::Borrowed("whichChoice"),
+                    value: FieldValue::SFInt32(-1),
+                },
+            ];
+            plan.switch = Some(plan.make(switch));
         }
+        plan.names.resize(n + plan.made.len(), None);
         plan.size += 48 * scene.routes.len();
         plan.assign_names(&order, &refs, &routed);
         plan
@@ -398,18 +409,51 @@ impl<'a> Plan<'a> {
         }
     }
 
-    fn switch_id(&self) -> NodeId {
-        NodeId::new(self.scene.nodes.len())
-    }
-
-    /// Node `id`: one of the scene's, or the hidden nodes' Switch.
+    /// Node `id`: one of the scene's, or one the printer made.
     fn node(&self, id: NodeId) -> Option<&Node> {
         let i = id.index();
         match self.scene.nodes.get(i) {
             Some(node) => Some(node),
-            None if i == self.scene.nodes.len() => self.switch.as_ref(),
-            None => None,
+            None => self.made.get(i - self.scene.nodes.len()),
         }
+    }
+
+    /// How many nodes [`Plan::node`] knows: the scene's and the made ones.
+    fn len(&self) -> usize {
+        self.scene.nodes.len() + self.made.len()
+    }
+
+    /// Add a made node.
+    fn make(&mut self, node: Node) -> NodeId {
+        self.made.push(node);
+        self.size += 48;
+        NodeId::new(self.len() - 1)
+    }
+
+    /// What stands in the hidden nodes' `choice` for the hidden node `id`: the node itself when
+    /// it is a children node (or of a type the printer does not know), else the outermost of
+    /// the holders made for it.
+    fn hold(&mut self, id: NodeId) -> NodeId {
+        let class = match &self.scene.nodes[id.index()].kind {
+            NodeKind::Builtin(iface) => iface.class,
+            // A Script is a children node (6.40); unknown types are kept as they were.
+            NodeKind::Script(_) | NodeKind::ExternProto(_) | NodeKind::Unknown { .. } => {
+                return id;
+            }
+        };
+        let Some(path) = holders(class) else {
+            return id;
+        };
+        let mut inner = id;
+        for &(type_name, field) in path.iter().rev() {
+            let mut holder = made_node(type_name);
+            holder.fields.push(crate::scene::Field {
+                name: Cow::Borrowed(field),
+                value: FieldValue::SFNode(Some(inner)),
+            });
+            inner = self.make(holder);
+        }
+        inner
     }
 
     fn name(&self, id: NodeId) -> Option<&str> {
@@ -469,6 +513,75 @@ impl<'a> Plan<'a> {
         }
         entries
     }
+}
+
+/// A built-in node the printer makes, with its defaults.
+fn made_node(type_name: &str) -> Node {
+    match nodes::builtin(type_name) {
+        Some(iface) => Node::builtin(iface),
+        // Not reached: the printer makes only built-ins of the table.
+        None => Node {
+            type_name: Cow::Owned(type_name.to_string()),
+            kind: NodeKind::Unknown { body: Vec::new() },
+            name: None,
+            fields: Vec::new(),
+            location: None,
+            extensions: Vec::new(),
+        },
+    }
+}
+
+/// The holders that give a hidden node of class `class` a place of its type under a `Switch`
+/// (Table 4.3), outermost first, as `(node type, field)`: a Material goes into
+/// `Shape { appearance Appearance { material M } }`. `None` for children nodes, which stand in
+/// `choice` themselves. MovieTexture, both a texture and a sound source, is held as a texture.
+fn holders(class: NodeClass) -> Option<&'static [(&'static str, &'static str)]> {
+    const SHAPE_APPEARANCE: (&str, &str) = ("Shape", "appearance");
+    const SHAPE_FACES: (&str, &str) = ("Shape", "geometry");
+    let table: [(NodeClass, &'static [(&str, &str)]); 11] = [
+        (NodeClass::GEOMETRY, &[("Shape", "geometry")]),
+        (NodeClass::APPEARANCE, &[SHAPE_APPEARANCE]),
+        (
+            NodeClass::MATERIAL,
+            &[SHAPE_APPEARANCE, ("Appearance", "material")],
+        ),
+        (
+            NodeClass::TEXTURE,
+            &[SHAPE_APPEARANCE, ("Appearance", "texture")],
+        ),
+        (
+            NodeClass::TEXTURE_TRANSFORM,
+            &[SHAPE_APPEARANCE, ("Appearance", "textureTransform")],
+        ),
+        (
+            NodeClass::COORDINATE,
+            &[SHAPE_FACES, ("IndexedFaceSet", "coord")],
+        ),
+        (
+            NodeClass::COLOR,
+            &[SHAPE_FACES, ("IndexedFaceSet", "color")],
+        ),
+        (
+            NodeClass::NORMAL,
+            &[SHAPE_FACES, ("IndexedFaceSet", "normal")],
+        ),
+        (
+            NodeClass::TEXTURE_COORDINATE,
+            &[SHAPE_FACES, ("IndexedFaceSet", "texCoord")],
+        ),
+        (
+            NodeClass::FONT_STYLE,
+            &[("Shape", "geometry"), ("Text", "fontStyle")],
+        ),
+        (NodeClass::AUDIO_SOURCE, &[("Sound", "source")]),
+    ];
+    if class.intersects(NodeClass::CHILDREN) {
+        return None;
+    }
+    table
+        .into_iter()
+        .find(|(c, _)| class.intersects(*c))
+        .map(|(_, path)| path)
 }
 
 fn kept_entry(kept: &Kept) -> Entry<'_> {
@@ -702,7 +815,7 @@ impl<'p> Printer<'p, '_> {
                 self.tasks.push(Task::Node(child, level));
             }
             FieldValue::MFNode(children) => {
-                let count = self.plan.scene.nodes.len();
+                let count = self.plan.len();
                 let valid = |c: &&NodeId| c.index() < count;
                 if !children.iter().any(|c| c.index() < count) {
                     out.push_str("[]\n");
@@ -1499,6 +1612,109 @@ ROUTE _2.fraction_changed TO _3.set_fraction
             },
         );
         assert!(all.contains("  ]\n  whichChoice -1\n}\n"), "{all}");
+    }
+
+    #[test]
+    fn write_hidden_nodes_that_are_not_children_in_holders_of_their_type() {
+        // One row per holder kind: the hidden node's type and the choice written for it.
+        let cases = [
+            ("Box", "Shape {\n      geometry Box {}\n    }"),
+            (
+                "Appearance",
+                "Shape {\n      appearance Appearance {}\n    }",
+            ),
+            (
+                "Material",
+                "Shape {\n      appearance Appearance {\n        material Material {}\n      }\n    }",
+            ),
+            (
+                "ImageTexture",
+                "Shape {\n      appearance Appearance {\n        texture ImageTexture {}\n      }\n    }",
+            ),
+            (
+                "MovieTexture",
+                "Shape {\n      appearance Appearance {\n        texture MovieTexture {}\n      }\n    }",
+            ),
+            (
+                "TextureTransform",
+                "Shape {\n      appearance Appearance {\n        textureTransform TextureTransform {}\n      }\n    }",
+            ),
+            (
+                "Coordinate",
+                "Shape {\n      geometry IndexedFaceSet {\n        coord Coordinate {}\n      }\n    }",
+            ),
+            (
+                "Color",
+                "Shape {\n      geometry IndexedFaceSet {\n        color Color {}\n      }\n    }",
+            ),
+            (
+                "Normal",
+                "Shape {\n      geometry IndexedFaceSet {\n        normal Normal {}\n      }\n    }",
+            ),
+            (
+                "TextureCoordinate",
+                "Shape {\n      geometry IndexedFaceSet {\n        texCoord TextureCoordinate {}\n      }\n    }",
+            ),
+            (
+                "FontStyle",
+                "Shape {\n      geometry Text {\n        fontStyle FontStyle {}\n      }\n    }",
+            ),
+            ("AudioClip", "Sound {\n      source AudioClip {}\n    }"),
+            ("TimeSensor", "TimeSensor {}"),
+        ];
+        for (ty, held) in cases {
+            let mut s = Scene::default();
+            let group = add(&mut s, "Group", None, vec![]);
+            let hidden = add(&mut s, ty, None, vec![]);
+            s.roots.push(group);
+            s.hidden.push(hidden);
+            let text = written(&s);
+            assert_eq!(
+                text,
+                format!(
+                    "#VRML V2.0 utf8\nGroup {{}}\nSwitch {{\n  choice [\n    {held}\n  ]\n}}\n"
+                ),
+                "{ty}"
+            );
+            // Valid where it stands: it resolves without a warning, and writes the same again.
+            let document = vrml_parser::parse(&text).unwrap();
+            let again = crate::resolve(&document, &Default::default()).unwrap();
+            assert_eq!(again.warnings, [], "{ty}: {text}");
+            assert_eq!(written(&again.scene), text, "{ty}");
+        }
+    }
+
+    #[test]
+    fn write_hidden_material_of_a_proto_body_is_routed_and_round_trips() {
+        let source = "#VRML V2.0 utf8
+PROTO P [] {
+  Group {}
+  DEF M Material {}
+  DEF T TimeSensor { loop TRUE }
+  DEF C ColorInterpolator { key [ 0 1 ] keyValue [ 1 0 0, 0 0 1 ] }
+  ROUTE T.fraction_changed TO C.set_fraction
+  ROUTE C.value_changed TO M.set_diffuseColor
+}
+P {}
+";
+        let document = vrml_parser::parse(source).unwrap();
+        let first = crate::resolve(&document, &Default::default()).unwrap();
+        let text = written(&first.scene);
+        assert!(
+            text.contains(
+                "    Shape {\n      appearance Appearance {\n        material DEF M Material {}\n"
+            ),
+            "{text}"
+        );
+        assert!(
+            text.contains("ROUTE C.value_changed TO M.set_diffuseColor\n"),
+            "{text}"
+        );
+        let again = vrml_parser::parse(&text).unwrap();
+        let second = crate::resolve(&again, &Default::default()).unwrap();
+        assert_eq!(second.warnings, [], "{text}");
+        assert_eq!(written(&second.scene), text);
+        assert_eq!(second.scene.routes().len(), 2);
     }
 
     #[test]

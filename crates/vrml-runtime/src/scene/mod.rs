@@ -214,7 +214,8 @@ impl Scene {
 
     /// Nodes that exist and run but are not rendered: the nodes after the first in each PROTO
     /// body (4.8.3), e.g. Scripts, TimeSensors and interpolators of expanded instances. The
-    /// printer keeps them alive under a `Switch` that shows none.
+    /// printer keeps them alive under a `Switch` that shows none (those that are not children
+    /// nodes in a holder of their type, see [`write`](crate::write())).
     pub fn hidden(&self) -> &[NodeId] {
         &self.hidden
     }
