@@ -39,6 +39,7 @@ mod error;
 mod header;
 mod lexer;
 mod lossless;
+pub mod numbers;
 mod parser;
 mod render;
 mod scan;

@@ -91,6 +91,7 @@ mod splice;
 mod suggest;
 mod typing;
 mod value;
+mod workers;
 mod write;
 
 pub use error::{Diagnostic, EditError, Error, ResolveError, Source, source_files};
@@ -137,8 +138,13 @@ pub struct Options<'a> {
     /// and what to do with their bytes that are not UTF-8 (`non_utf8`: by default kept, with a
     /// warning in the file at the first such byte).
     pub parse: vrml_parser::Options,
-    /// How many threads the big arrays may be converted on: 1 spawns no thread; 0 (the
-    /// default) uses what the machine has. (Conversion splits a big array in two at most.)
+    /// How many threads the library may use (default 0: what the machine has; 1: the library
+    /// spawns no thread at all, for embedders that own their threads). Only big arrays use a
+    /// second one: typing converts a number run of over 1 MiB in two halves, and
+    /// [`write`](write()) formats big arrays in chunks on two threads ([`WriteOptions::threads`],
+    /// the same setting). More than 2 is taken as 2. A worker that panics is a bug of this
+    /// crate: its panic is raised again on the calling thread, never turned into a short or
+    /// empty value.
     pub threads: usize,
     /// Read X3D content in a VRML97 file with a warning instead of an error (default false:
     /// VRML97 and OpenVRML's bad suite reject it): a Script declaration of an X3D field type

@@ -1274,7 +1274,7 @@ mod tests {
         else {
             panic!("{text}")
         };
-        Some(crate::typing::type_value(ty, value).unwrap().value)
+        Some(crate::typing::type_value(ty, value, 0).unwrap().value)
     }
 
     /// Collapses whitespace runs, so that a default split over two lines compares equal.

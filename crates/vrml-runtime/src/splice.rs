@@ -249,7 +249,7 @@ impl<'d, 's> Splicer<'d, 's, '_> {
             );
             return;
         }
-        match crate::typing::type_value(member.ty, value) {
+        match crate::typing::type_value(member.ty, value, self.options.threads) {
             Ok(typed) => {
                 for (message, span) in typed.warnings {
                     self.warn(Code::LenientValue, span, message);

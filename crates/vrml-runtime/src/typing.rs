@@ -27,6 +27,7 @@
 //!   unsigned number" (5.5), so a pixel may be any int32 token or a decimal up to `u32::MAX`.
 //! * Underflow is not an error: `1e-50` is `0` in an `f32` type. `-0` keeps its sign bit.
 
+use vrml_parser::numbers::{self, Numbers, number_end};
 use vrml_parser::{FieldType, NodeStatement, Span, Token, Value};
 
 use crate::value::{FieldValue, Image};
@@ -63,7 +64,14 @@ impl TypeError {
 ///
 /// This is also the function to benchmark: a `Value::Numbers(Token { pre: "", text, offset: 0 })`
 /// over a large run types it without parsing a document.
-pub(crate) fn type_value(ty: FieldType, value: &Value<'_>) -> Result<Typed, TypeError> {
+///
+/// `threads` is [`Options::threads`](crate::Options::threads): a big array may be converted on
+/// two threads unless it is 1.
+pub(crate) fn type_value(
+    ty: FieldType,
+    value: &Value<'_>,
+    threads: usize,
+) -> Result<Typed, TypeError> {
     use FieldType as T;
     let mut warnings = Vec::new();
     let value = match ty {
@@ -86,14 +94,18 @@ pub(crate) fn type_value(ty: FieldType, value: &Value<'_>) -> Result<Typed, Type
         }
         T::SFVec2f => FieldValue::SFVec2f(sf_numbers(ty, value, parse_f32)?),
         T::SFVec3f => FieldValue::SFVec3f(sf_numbers(ty, value, parse_f32)?),
-        T::MFColor => FieldValue::MFColor(mf_tuples(ty, value, &mut warnings)?),
-        T::MFFloat => FieldValue::MFFloat(mf_scalars(ty, value, parse_f32, &mut warnings)?),
-        T::MFInt32 => FieldValue::MFInt32(mf_scalars(ty, value, parse_i32, &mut warnings)?),
-        T::MFRotation => FieldValue::MFRotation(mf_tuples(ty, value, &mut warnings)?),
+        T::MFColor => FieldValue::MFColor(mf_tuples(ty, value, threads, &mut warnings)?),
+        T::MFFloat => {
+            FieldValue::MFFloat(mf_scalars(ty, value, threads, parse_f32, &mut warnings)?)
+        }
+        T::MFInt32 => {
+            FieldValue::MFInt32(mf_scalars(ty, value, threads, parse_i32, &mut warnings)?)
+        }
+        T::MFRotation => FieldValue::MFRotation(mf_tuples(ty, value, threads, &mut warnings)?),
         T::MFString => FieldValue::MFString(mf_strings(value, &mut warnings)?),
-        T::MFTime => FieldValue::MFTime(mf_scalars(ty, value, parse_f64, &mut warnings)?),
-        T::MFVec2f => FieldValue::MFVec2f(mf_tuples(ty, value, &mut warnings)?),
-        T::MFVec3f => FieldValue::MFVec3f(mf_tuples(ty, value, &mut warnings)?),
+        T::MFTime => FieldValue::MFTime(mf_scalars(ty, value, threads, parse_f64, &mut warnings)?),
+        T::MFVec2f => FieldValue::MFVec2f(mf_tuples(ty, value, threads, &mut warnings)?),
+        T::MFVec3f => FieldValue::MFVec3f(mf_tuples(ty, value, threads, &mut warnings)?),
         T::SFNode | T::MFNode => {
             return Err(TypeError::new(
                 format!("{ty} values are node statements, which the resolver binds"),
@@ -127,7 +139,8 @@ fn sf_numbers<T: Copy + Default + Send, const N: usize>(
     };
     let mut out = [T::default(); N];
     let mut k = 0;
-    let count = run(ty, token, &parse, &mut |v| {
+    // A few numbers: never worth a thread.
+    let count = run(ty, token, 1, &parse, &mut |v| {
         if let Some(slot) = out.get_mut(k) {
             *slot = v;
         }
@@ -246,11 +259,12 @@ fn sf_image(value: &Value<'_>) -> Result<Image, TypeError> {
 fn mf_scalars<T: Send>(
     ty: FieldType,
     value: &Value<'_>,
+    threads: usize,
     parse: impl Fn(&[u8]) -> Option<(T, usize)> + Sync,
     warnings: &mut Vec<(String, Span)>,
 ) -> Result<Vec<T>, TypeError> {
     let mut out = Vec::with_capacity(estimate(value));
-    let (count, bare) = mf_numbers(ty, value, &parse, &mut |v| out.push(v))?;
+    let (count, bare) = mf_numbers(ty, value, threads, &parse, &mut |v| out.push(v))?;
     if bare && count > 1 {
         warnings.push(unbracketed(ty, count, value));
     }
@@ -261,12 +275,13 @@ fn mf_scalars<T: Send>(
 fn mf_tuples<const N: usize>(
     ty: FieldType,
     value: &Value<'_>,
+    threads: usize,
     warnings: &mut Vec<(String, Span)>,
 ) -> Result<Vec<[f32; N]>, TypeError> {
     let mut out = Vec::with_capacity(estimate(value) / N + 1);
     let mut tuple = [0.0f32; N];
     let mut k = 0;
-    let (count, bare) = mf_numbers(ty, value, &parse_f32, &mut |v| {
+    let (count, bare) = mf_numbers(ty, value, threads, &parse_f32, &mut |v| {
         if let Some(slot) = tuple.get_mut(k) {
             *slot = v;
         }
@@ -294,16 +309,17 @@ fn mf_tuples<const N: usize>(
 fn mf_numbers<T: Send>(
     ty: FieldType,
     value: &Value<'_>,
+    threads: usize,
     parse: &(impl Fn(&[u8]) -> Option<(T, usize)> + Sync),
     push: &mut impl FnMut(T),
 ) -> Result<(usize, bool), TypeError> {
     match value {
-        Value::Numbers(token) => Ok((run(ty, token, parse, push)?, true)),
+        Value::Numbers(token) => Ok((run(ty, token, threads, parse, push)?, true)),
         Value::List(list) => {
             let mut count = 0;
             for item in &list.items {
                 match item {
-                    Value::Numbers(token) => count += run(ty, token, parse, push)?,
+                    Value::Numbers(token) => count += run(ty, token, threads, parse, push)?,
                     other => {
                         return Err(TypeError::new(
                             format!("expected a number, found {}", describe(other)),
@@ -396,92 +412,48 @@ fn string(token: &Token<'_>, warnings: &mut Vec<(String, Span)>) -> String {
 // ---------------------------------------------------------------------------------------------
 // Number runs: the hot path
 
-/// Whitespace of 4.2.2: space, tab, CR, LF and comma.
-#[inline(always)]
-fn is_space(b: u8) -> bool {
-    matches!(b, b' ' | b'\t' | b'\n' | b'\r' | b',')
-}
-
-/// The end of the trivia (whitespace and `#` comments up to CR or LF) starting at `i`.
-#[inline(always)]
-fn skip_trivia(bytes: &[u8], mut i: usize) -> usize {
-    while let Some(&b) = bytes.get(i) {
-        if is_space(b) {
-            i += 1;
-        } else if b == b'#' {
-            i += 1;
-            while let Some(&c) = bytes.get(i) {
-                if c == b'\n' || c == b'\r' {
-                    break;
-                }
-                i += 1;
-            }
-        } else {
-            break;
-        }
-    }
-    i
-}
-
-/// Call `push` with each number of a run, converted by `parse` (which returns the value and the
-/// length it read, or `None`). Returns the count, or the position of the first number that
-/// `parse` rejects or that is not followed by trivia or the end.
-#[inline(always)]
-fn for_each_number<T>(
-    bytes: &[u8],
-    parse: &(impl Fn(&[u8]) -> Option<(T, usize)> + Sync),
-    push: &mut impl FnMut(T),
-) -> Result<usize, usize> {
-    let mut i = 0;
-    let mut count = 0;
-    loop {
-        i = skip_trivia(bytes, i);
-        let Some(rest) = bytes.get(i..).filter(|rest| !rest.is_empty()) else {
-            return Ok(count);
-        };
-        let Some((v, n)) = parse(rest) else {
-            return Err(i);
-        };
-        // A number ends at trivia or at the end of the run (`1.5x`, `0x1F` in a float type and
-        // `1.5` in an integer type stop early, on a byte that is neither).
-        if n == 0 || !rest.get(n).is_none_or(|&b| is_space(b) || b == b'#') {
-            return Err(i);
-        }
-        push(v);
-        count += 1;
-        i += n;
-    }
-}
-
-/// [`for_each_number`] over a token, with the error described. A big run (a coordinate array)
-/// is converted in two halves on two threads when the machine has two cores: conversion is the
-/// cost of a big file, and it splits cleanly at a line break.
+/// The numbers of a token through the parser's number-run reader ([`numbers::read`]), with
+/// the error described. A big run (a coordinate array) is converted in two halves on two
+/// threads when `threads` allows it (see [`split_point`]): conversion is the cost of a big
+/// file, and it splits cleanly at a line break.
 #[inline(always)]
 fn run<T: Send>(
     ty: FieldType,
     token: &Token<'_>,
+    threads: usize,
     parse: &(impl Fn(&[u8]) -> Option<(T, usize)> + Sync),
     push: &mut impl FnMut(T),
 ) -> Result<usize, TypeError> {
     let bytes = token.text.as_bytes();
     let error = |at| bad_number(ty, token, at);
-    let Some(mid) = split_point(bytes) else {
-        return for_each_number(bytes, parse, push).map_err(error);
+    let Some(mid) = split_point(bytes, threads) else {
+        return numbers::read(bytes, parse, push).map_err(error);
     };
     // The second half is converted on another thread into a vector while this one converts
     // the first half straight into the value; then the second half follows.
     let (first, second) = bytes.split_at(mid);
     let (a, b) = std::thread::scope(|s| {
-        let later = s.spawn(|| {
+        let later = crate::workers::spawn(s, "wrl-typing", || {
             let mut values = Vec::with_capacity(second.len() / 4);
-            for_each_number(second, parse, &mut |v| values.push(v)).map(|_| values)
+            numbers::read(second, parse, |v| values.push(v)).map(|_| values)
         });
-        let a = for_each_number(first, parse, push);
-        (a, later.join())
+        let a = numbers::read(first, parse, &mut *push);
+        (a, later.map(|later| later.join()))
     });
     let count = a.map_err(error)?;
-    // A conversion thread does not panic; if one did, the value is refused, not guessed.
-    let b = b.map_err(|_| error(mid))?.map_err(|at| error(mid + at))?;
+    let b = match b {
+        Some(Ok(b)) => b,
+        // No thread could be made (the system refused one): convert the half here.
+        None => {
+            let mut values = Vec::new();
+            numbers::read(second, parse, |v| values.push(v)).map(|_| values)
+        }
+        // The conversion of a half panicked: that is a bug of this crate, not of the file, so
+        // it is raised again here with its own message, deliberately, rather than turned into
+        // a wrong value or an error that blames the file.
+        Some(Err(panic)) => std::panic::resume_unwind(panic),
+    };
+    let b = b.map_err(|at| error(mid + at))?;
     let total = count + b.len();
     b.into_iter().for_each(push);
     Ok(total)
@@ -490,26 +462,13 @@ fn run<T: Send>(
 /// Below this many bytes a run is converted on one thread.
 const PARALLEL_MIN: usize = 1 << 20;
 
-/// Where to split a big run for two threads: just after a line break near the middle (a `#`
-/// comment ends at a line break, so no comment is cut), or, in a run without comments, after
-/// any whitespace near the middle. `None` for small runs, one core, or no good place.
-fn split_point(bytes: &[u8]) -> Option<usize> {
-    if bytes.len() < PARALLEL_MIN || std::thread::available_parallelism().map_or(1, |n| n.get()) < 2
-    {
+/// Where to split a big run for two threads ([`numbers::cut_near`] its middle). `None` for
+/// small runs, `threads == 1`, one core when `threads == 0` (automatic), or no good place.
+fn split_point(bytes: &[u8], threads: usize) -> Option<usize> {
+    if bytes.len() < PARALLEL_MIN || crate::workers::threads(threads) < 2 {
         return None;
     }
-    let mid = bytes.len() / 2;
-    let window = &bytes[mid..(mid + (1 << 16)).min(bytes.len())];
-    if let Some(at) = window.iter().position(|&b| b == b'\n' || b == b'\r') {
-        return Some(mid + at + 1);
-    }
-    if bytes.contains(&b'#') {
-        return None;
-    }
-    window
-        .iter()
-        .position(|&b| is_space(b))
-        .map(|at| mid + at + 1)
+    numbers::cut_near(bytes, bytes.len() / 2)
 }
 
 /// An `f32` (A.4 `float`), correctly rounded; `None` when it is out of range. fast-float2 also
@@ -668,88 +627,21 @@ fn parse_whole<T>(text: &str, parse: impl Fn(&[u8]) -> Option<(T, usize)> + Sync
         .map(|(v, _)| v)
 }
 
-/// How many bytes at the start of a run [`estimate`] looks at.
-const SAMPLE: usize = 1 << 16;
-
-/// A cheap estimate of the numbers in a value, to reserve capacity once. In a sample at the
-/// start of each run, every number but the first follows a separator, so counting the places
-/// where a separator is followed by something else gives an upper bound (words in comments count
-/// too; they are rare); a longer run is extrapolated from its sample with a margin of 1/16, and
-/// the `Vec` grows in the rare case that falls short. Every number and separator takes at least
-/// one byte, which caps the estimate at half the length. Reading the whole run twice would cost
-/// a fifth of the typing time: memory bandwidth, not arithmetic, bounds this loop.
+/// An upper bound of the numbers in a value ([`numbers::count_bound`] of each run), to reserve
+/// capacity once.
 fn estimate(value: &Value<'_>) -> usize {
-    fn run(bytes: &[u8]) -> usize {
-        let cap = bytes.len() / 2 + 1;
-        let sample = bytes.get(..SAMPLE).unwrap_or(bytes);
-        // Zipping two slices (not `skip(1)`) lets the compiler vectorise the count.
-        let after_space = sample
-            .iter()
-            .zip(sample.get(1..).unwrap_or_default())
-            .map(|(&a, &b)| u32::from(is_space(a) & !is_space(b)))
-            .sum::<u32>();
-        let in_sample = after_space as usize + 1;
-        if sample.len() == bytes.len() {
-            return in_sample.min(cap);
-        }
-        let guess = in_sample as u128 * bytes.len() as u128 / sample.len().max(1) as u128;
-        let guess = usize::try_from(guess + guess / 16).unwrap_or(cap);
-        guess.min(cap)
-    }
     match value {
-        Value::Numbers(token) => run(token.text.as_bytes()),
+        Value::Numbers(token) => numbers::count_bound(token.text.as_bytes()),
         Value::List(list) => list
             .items
             .iter()
             .map(|item| match item {
-                Value::Numbers(token) => run(token.text.as_bytes()),
+                Value::Numbers(token) => numbers::count_bound(token.text.as_bytes()),
                 _ => 0,
             })
             .sum(),
         _ => 0,
     }
-}
-
-/// The numbers of a run, with their positions in it: the slow, simple iterator for SFImage and
-/// the error path.
-struct Numbers<'s> {
-    text: &'s str,
-    at: usize,
-}
-
-impl<'s> Numbers<'s> {
-    fn new(text: &'s str) -> Numbers<'s> {
-        Numbers { text, at: 0 }
-    }
-}
-
-impl<'s> Iterator for Numbers<'s> {
-    type Item = (usize, &'s str);
-
-    fn next(&mut self) -> Option<(usize, &'s str)> {
-        let bytes = self.text.as_bytes();
-        let start = skip_trivia(bytes, self.at);
-        if start >= bytes.len() {
-            self.at = start;
-            return None;
-        }
-        let end = number_end(bytes, start);
-        self.at = end;
-        // Both ends are at the start, the end, or an ASCII byte: always char boundaries.
-        Some((start, self.text.get(start..end).unwrap_or("")))
-    }
-}
-
-/// The end of the number (or junk) starting at `start`: the next trivia byte or the end.
-fn number_end(bytes: &[u8], start: usize) -> usize {
-    let mut i = start + 1;
-    while let Some(&b) = bytes.get(i) {
-        if is_space(b) || b == b'#' {
-            break;
-        }
-        i += 1;
-    }
-    i.min(bytes.len())
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -883,7 +775,7 @@ mod tests {
     }
 
     fn typed(ty: FieldType, text: &str) -> Typed {
-        with_value(text, |v| type_value(ty, v)).unwrap_or_else(|e| panic!("{text:?}: {e}"))
+        with_value(text, |v| type_value(ty, v, 0)).unwrap_or_else(|e| panic!("{text:?}: {e}"))
     }
 
     fn ok(ty: FieldType, text: &str) -> FieldValue {
@@ -894,7 +786,7 @@ mod tests {
 
     /// The message, and the text under the span with its offset in `text`.
     fn err(ty: FieldType, text: &str) -> (String, String, usize) {
-        let e = with_value(text, |v| type_value(ty, v))
+        let e = with_value(text, |v| type_value(ty, v, 0))
             .expect_err(&format!("{text:?} should not type as {ty}"));
         let source = format!("{PREFIX}{text} }}\n");
         let spanned = source[e.span.start..e.span.end].to_string();
@@ -1332,8 +1224,8 @@ mod tests {
             message(T::SFString, "NULL"),
             "expected SFString (a string), found `NULL`"
         );
-        assert!(with_value("NULL", |v| type_value(T::SFNode, v)).is_err());
-        assert!(with_value("[]", |v| type_value(T::MFNode, v)).is_err());
+        assert!(with_value("NULL", |v| type_value(T::SFNode, v, 0)).is_err());
+        assert!(with_value("[]", |v| type_value(T::MFNode, v, 0)).is_err());
     }
 
     #[test]
@@ -1468,7 +1360,7 @@ mod tests {
                 offset: 100,
             });
             for ty in FieldType::ALL {
-                let _ = type_value(ty, &value);
+                let _ = type_value(ty, &value, 0);
             }
         }
         let value = Value::Numbers(Token {
@@ -1476,7 +1368,7 @@ mod tests {
             text: "1 2 inf",
             offset: 100,
         });
-        let e = type_value(T::MFVec3f, &value).unwrap_err();
+        let e = type_value(T::MFVec3f, &value, 0).unwrap_err();
         assert_eq!(e.message, "expected a number, found `inf`");
         assert_eq!(e.span, Span::new(104, 107));
     }
@@ -1519,8 +1411,8 @@ mod parallel_tests {
             text: &text,
             offset: 0,
         };
-        let typed = type_value(FieldType::MFVec3f, &Value::Numbers(token)).unwrap();
-        let FieldValue::MFVec3f(v) = typed.value else {
+        let typed = type_value(FieldType::MFVec3f, &Value::Numbers(token), 0).unwrap();
+        let FieldValue::MFVec3f(v) = &typed.value else {
             panic!()
         };
         assert_eq!(v.len(), text.len() / line.len() * 2);
@@ -1535,7 +1427,33 @@ mod parallel_tests {
             text: &bad,
             offset: 10,
         };
-        let e = type_value(FieldType::MFVec3f, &Value::Numbers(token)).unwrap_err();
+        let e = type_value(FieldType::MFVec3f, &Value::Numbers(token), 0).unwrap_err();
         assert_eq!(e.span.start, 10 + bad.len() - line.len());
+        // With `threads: 1` nothing is spawned, and the value and the error are the same.
+        let token = Token {
+            pre: "",
+            text: &text,
+            offset: 0,
+        };
+        let before = crate::workers::spawned();
+        let alone = type_value(FieldType::MFVec3f, &Value::Numbers(token), 1).unwrap();
+        assert_eq!(alone, typed);
+        let token = Token {
+            pre: "",
+            text: &bad,
+            offset: 10,
+        };
+        let e1 = type_value(FieldType::MFVec3f, &Value::Numbers(token), 1).unwrap_err();
+        assert_eq!(e1, e);
+        assert_eq!(crate::workers::spawned(), before);
+        if crate::workers::threads(0) > 1 {
+            let token = Token {
+                pre: "",
+                text: &text,
+                offset: 0,
+            };
+            let _ = type_value(FieldType::MFVec3f, &Value::Numbers(token), 2).unwrap();
+            assert_eq!(crate::workers::spawned(), before + 1);
+        }
     }
 }

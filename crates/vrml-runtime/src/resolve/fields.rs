@@ -124,7 +124,7 @@ impl<'a> Resolver<'a, '_> {
         if ty.is_node() {
             return self.node_value(ty, value, scope, field);
         }
-        match crate::typing::type_value(ty, value) {
+        match crate::typing::type_value(ty, value, self.options.threads) {
             Ok(typed) => {
                 for (message, span) in typed.warnings {
                     self.warn(Code::LenientValue, scope.at(span), message);
