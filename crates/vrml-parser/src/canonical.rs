@@ -1,5 +1,5 @@
 //! The canonical printer behind `wrl fmt`: one statement or field per line, two-space
-//! indentation, numbers as written and wrapped to [`WIDTH`] columns, comments kept.
+//! indentation, numbers as written and wrapped to [`WIDTH`](crate::write::layout::WIDTH) columns (the layout shared with the resolved printer), comments kept.
 //!
 //! The form is a function of the syntax tree, its comments and its blank lines only, so printing
 //! is idempotent: the output of a second pass equals the first. Layout rules:
@@ -14,9 +14,7 @@
 use crate::lexer::{scan_number, skip_trivia};
 use crate::tree::*;
 use crate::write::Level;
-
-/// Line width the printer packs numbers and short lists into.
-pub const WIDTH: usize = 80;
+use crate::write::layout::fits;
 
 /// The canonical form of a document.
 pub fn canonical(document: &Document<'_>) -> String {
@@ -433,7 +431,7 @@ impl<'s> Printer<'s> {
                     let mut buffer = String::new();
                     while let Some(comment) = groups.next(&mut buffer) {
                         // Stop early: a long run never fits, and runs can be huge.
-                        if comment.is_some() || text.len() + buffer.len() > WIDTH {
+                        if comment.is_some() || !fits(text.len(), buffer.len()) {
                             return None;
                         }
                         text.push(' ');
@@ -454,7 +452,7 @@ impl<'s> Printer<'s> {
             if t.pre.contains('#') {
                 return None;
             }
-            if self.col + 3 + text.len() > WIDTH {
+            if !fits(self.col + 3, text.len()) {
                 return None;
             }
         }
@@ -469,13 +467,13 @@ impl<'s> Printer<'s> {
         let mut text = String::new();
         while let Some(comment) = groups.next(&mut text) {
             let space = usize::from(!at_start);
-            if self.col + space + text.len() <= WIDTH {
+            if fits(self.col + space, text.len()) {
                 // The group fits here.
                 if !at_start {
                     self.push_ascii(" ");
                 }
                 self.push_ascii(&text);
-            } else if !at_start && self.level.width() + text.len() <= WIDTH {
+            } else if !at_start && fits(self.level.width(), text.len()) {
                 // It fits on a line of its own.
                 self.finish_line();
                 self.indent();
@@ -485,7 +483,7 @@ impl<'s> Printer<'s> {
                 // pass (which sees the lines this one wrote as groups) makes the same lines.
                 let mut empty = at_start;
                 for number in text.split(' ') {
-                    if !empty && self.col + 1 + number.len() > WIDTH {
+                    if !empty && !fits(self.col + 1, number.len()) {
                         self.finish_line();
                         self.indent();
                         empty = true;

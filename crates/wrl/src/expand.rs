@@ -73,6 +73,7 @@ pub fn run(args: &Args) -> Outcome {
     }
     let options = WriteOptions {
         keep_defaults: args.keep_defaults,
+        ..WriteOptions::default()
     };
     match input
         .output(args.output.as_deref())

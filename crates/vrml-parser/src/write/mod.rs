@@ -1,6 +1,9 @@
 //! Low-level encoders shared by every printer (canonical here, resolved and splice in the
-//! runtime): indentation, string quoting, number formatting. They live once so that all outputs
-//! agree on spelling.
+//! runtime): indentation, string quoting, number formatting, and the line layout ([`layout`]:
+//! width, packing of number groups). They live once so that all outputs agree on spelling and
+//! on where lines break.
+
+pub mod layout;
 
 use std::fmt::{self, Display, Formatter};
 
