@@ -11,14 +11,20 @@
 //!   uniform on [-1/2, 1/2) (Decision 4: uniform, like Demidov's `Rand - 0.5`). Both steps are
 //!   exact in f64.
 //!
+//! The numbers are drawn through `rand`'s API: `u` is `rng.random::<f64>()`, the
+//! `StandardUniform` distribution, which is specified as exactly that multiply of the top 53
+//! bits of one `next_u64` (a test pins it to the formula above and to the published ChaCha8
+//! keystream, so a change of `rand`'s distribution would fail it instead of changing every
+//! mountain). `rand_chacha` gives the generator, `rand` the distribution.
+//!
 //! ChaCha is a counter-mode cipher, so the value depends on k alone, never on traversal order.
 //! Because every generator needs the noise of (nearly) every key 0..len, it is cheapest to read
 //! the keystream sequentially, which evaluates the same function for all keys at a few
 //! nanoseconds each with ChaCha8's SIMD backend ([`fill`]); [`at`] evaluates one key (tests check the two agree).
 //! ChaCha8Rng's output is specified by the cipher, unlike `StdRng`'s (section 7.2).
 
+use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rand_chacha::rand_core::{Rng, SeedableRng};
 
 /// Stream of FractMountain type 0 (MDTG on the triangle grid).
 pub(crate) const MDTG: u64 = 0;
@@ -33,17 +39,17 @@ fn generator(seed: i32, stream: u64) -> ChaCha8Rng {
     rng
 }
 
+/// The next noise value: uniform on [0, 1) (`StandardUniform`), centred.
 #[inline]
-fn centred(w: u64) -> f64 {
-    const SCALE: f64 = 1.0 / (1u64 << 53) as f64;
-    (w >> 11) as f64 * SCALE - 0.5
+fn centred(rng: &mut ChaCha8Rng) -> f64 {
+    rng.random::<f64>() - 0.5
 }
 
 /// The noise of keys 0..len, in key order: `fill(s, t, len)[k] == at(s, t, k)`.
 pub(crate) fn fill(seed: i32, stream: u64, len: usize) -> Vec<f64> {
     let mut rng = generator(seed, stream);
     let mut out = Vec::with_capacity(len);
-    out.extend((0..len).map(|_| centred(rng.next_u64())));
+    out.extend((0..len).map(|_| centred(&mut rng)));
     out
 }
 
@@ -52,7 +58,7 @@ pub(crate) fn fill(seed: i32, stream: u64, len: usize) -> Vec<f64> {
 pub(crate) fn at(seed: i32, stream: u64, key: u64) -> f64 {
     let mut rng = generator(seed, stream);
     rng.set_word_pos(u128::from(key) * 2);
-    centred(rng.next_u64())
+    centred(&mut rng)
 }
 
 #[cfg(test)]
@@ -92,7 +98,10 @@ mod tests {
         // (draft-strombergson-chacha-test-vectors, TC1, 8 rounds, 256-bit key) starts with the
         // bytes 3e 00 ef 2f 89 5f 40 d6 7f 5b b8 e8, i.e. the little-endian words below.
         let w0: u64 = 0xd640_5f89_2fef_003e;
-        assert_eq!(fill(0, MDTG, 1)[0].to_bits(), centred(w0).to_bits());
+        // The documented formula, by hand: what `StandardUniform` must keep giving.
+        let u0 = (w0 >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+        assert_eq!(fill(0, MDTG, 1)[0].to_bits(), u0.to_bits());
+        use rand::Rng;
         let mut rng = generator(0, MDTG);
         assert_eq!(rng.next_u32(), 0x2fef_003e);
         assert_eq!(rng.next_u32(), 0xd640_5f89);
