@@ -150,7 +150,7 @@ fn check_document(path: &str, text: &str, doc: &vrml_parser::Document) -> Vec<St
     match parse(&pretty) {
         Err(e) => problems.push(format!(
             "{path}: canonical output does not parse: {}",
-            e.render(&pretty, path)
+            e.render((path, &pretty))
         )),
         Ok(again) => {
             let twice = canonical(&again);

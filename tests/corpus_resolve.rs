@@ -144,7 +144,7 @@ fn corpus_valid_files_resolve_expand_and_resolve_again() {
             Err(e) => failures.push(format!(
                 "{}: expansion does not parse: {}",
                 row.path,
-                e.render(&written, "expansion")
+                e.render(("expansion", &written))
             )),
             Ok(doc) => match vrml_runtime::resolve(&doc, &Options::default()) {
                 Err(e) => failures.push(format!(

@@ -154,7 +154,7 @@ fn first_error(root: &std::path::Path, path: &str, strict: bool) -> Option<Strin
         .ok()?
         .text;
     if let Err(e) = vrml_parser::parse(&text) {
-        return Some(e.render(&text, path));
+        return Some(e.render((path, &text)));
     }
     let (text, result) = common::resolve(root, path, strict)?;
     let e = result.err()?;

@@ -31,8 +31,9 @@ fn files_that_are_not_utf8_round_trip_byte_for_byte_or_decode_to_utf8() {
             .not_utf8
             .expect("bytes that are not UTF-8 are found");
         assert!(found.bytes > 0 && found.warning().is_some());
-        let doc = parse(&decoded.text)
-            .unwrap_or_else(|e| panic!("{}", e.render(&decoded.text, &path.display().to_string())));
+        let doc = parse(&decoded.text).unwrap_or_else(|e| {
+            panic!("{}", e.render((&path.display().to_string(), &decoded.text)))
+        });
         assert_eq!(
             *encode(&doc.to_string()),
             raw[..],

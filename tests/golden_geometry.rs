@@ -218,7 +218,7 @@ fn geometry_fixtures_match_their_hand_computed_values_and_goldens() {
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
         let text = std::fs::read_to_string(&path).expect("fixture is readable");
         let document =
-            vrml_parser::parse(&text).unwrap_or_else(|e| panic!("{}", e.render(&text, &name)));
+            vrml_parser::parse(&text).unwrap_or_else(|e| panic!("{}", e.render((&name, &text))));
         let resolved = vrml_runtime::resolve(&document, &Default::default())
             .unwrap_or_else(|e| panic!("{name}: {e}"));
         let t = vrml_geometry::tessellate(&resolved.scene, &Options::default())

@@ -26,7 +26,7 @@ fn parse_fixtures_round_trip_and_format_as_expected() {
         let doc = match parse(&text) {
             Ok(doc) => doc,
             Err(e) => {
-                failures.push(e.render(&text, &name(&path)));
+                failures.push(e.render((&name(&path), &text)));
                 continue;
             }
         };
@@ -59,7 +59,7 @@ fn parse_fixtures_round_trip_and_format_as_expected() {
         let warnings: String = doc
             .warnings
             .iter()
-            .map(|w| w.render(&text, &name(&path)))
+            .map(|w| w.render((&name(&path), &text)))
             .collect();
         let warnings_path = common::sibling(&path, ".warnings");
         if !warnings.is_empty() || warnings_path.exists() {
@@ -83,7 +83,7 @@ fn error_fixtures_are_rejected_with_the_expected_message() {
                     failures.push(format!("{}: parsed, but it should not", path.display()));
                     continue;
                 }
-                Err(e) => e.render(&decoded.text, &name(&path)),
+                Err(e) => e.render((&name(&path), &decoded.text)),
             },
         };
         common::golden(&common::sibling(&path, ".err"), &rendered, &mut failures);

@@ -36,7 +36,7 @@ fn resolve_file(
 ) {
     let text = std::fs::read_to_string(path).expect("fixture is readable");
     let document = vrml_parser::parse(&text)
-        .unwrap_or_else(|e| panic!("{}", e.render(&text, &path.display().to_string())));
+        .unwrap_or_else(|e| panic!("{}", e.render((&path.display().to_string(), &text))));
     let loader = FileLoader::new(fixtures_dir());
     let location = path.to_string_lossy().into_owned();
     let options = Options {
@@ -89,7 +89,7 @@ fn resolve_fixtures_print_as_expected_and_resolve_again_to_the_same_scene() {
             Err(e) => failures.push(format!(
                 "{}: output does not parse: {}",
                 name(&path),
-                e.render(&written, "output")
+                e.render(("output", &written))
             )),
             Ok(doc) => match vrml_runtime::resolve(&doc, &Options::default()) {
                 Err(e) => failures.push(format!(

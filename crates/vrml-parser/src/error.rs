@@ -108,11 +108,11 @@ impl ParseError {
         ParseError::new(kind, span)
     }
 
-    /// `path:line:col: error: message`, the source line and a caret under the span.
-    pub fn render(&self, source: &str, path: &str) -> String {
+    /// `path:line:col: error: message`, the source line and a caret under the span. `file`
+    /// is the file's name and text, in the order of the runtime's `Diagnostic::render`.
+    pub fn render(&self, file: (&str, &str)) -> String {
         render(
-            source,
-            path,
+            file,
             Severity::Error,
             &self.kind.to_string(),
             self.span,
@@ -133,15 +133,9 @@ pub struct Warning {
 }
 
 impl Warning {
-    /// `path:line:col: warning: message` and the source line.
-    pub fn render(&self, source: &str, path: &str) -> String {
-        render(
-            source,
-            path,
-            Severity::Warning,
-            &self.message,
-            self.span,
-            &[],
-        )
+    /// `path:line:col: warning: message` and the source line. `file` is the file's name and
+    /// text, as for [`ParseError::render`].
+    pub fn render(&self, file: (&str, &str)) -> String {
+        render(file, Severity::Warning, &self.message, self.span, &[])
     }
 }

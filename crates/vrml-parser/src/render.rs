@@ -283,11 +283,11 @@ pub fn line_col(source: &str, offset: usize) -> (usize, usize) {
     SourceFile::new("", source).line_col(offset)
 }
 
-/// Render one diagnostic (see [`SourceFile::render`]). For many diagnostics in one text, use a
-/// [`SourceFile`], which indexes the text once.
+/// Render one diagnostic (see [`SourceFile::render`]) in `file`, its name and text (the order
+/// of every `render` of this workspace). For many diagnostics in one text, use a [`SourceFile`],
+/// which indexes the text once.
 pub fn render(
-    source: &str,
-    path: &str,
+    (path, source): (&str, &str),
     severity: Severity,
     message: &str,
     span: Span,
@@ -339,7 +339,7 @@ mod tests {
             },
             Span::new(33, 34),
         );
-        let r = e.render(src, "a.wrl");
+        let r = e.render(("a.wrl", src));
         assert!(
             r.starts_with("a.wrl:2:18: error: expected a field value, found `}`\n"),
             "{r}"
@@ -354,8 +354,7 @@ mod tests {
         let src = format!("#VRML V2.0 utf8\nTransform {{ {line}}}\n");
         let at = 16 + 12 + 18 * 5000;
         let r = render(
-            &src,
-            "a.wrl",
+            ("a.wrl", &src),
             Severity::Warning,
             "w",
             Span::new(at, at + 11),
@@ -375,7 +374,13 @@ mod tests {
     #[test]
     fn kept_bytes_are_shown_as_replacement_characters() {
         let src = "#VRML V2.0 utf8\n# caf\u{10FFE9}\n";
-        let r = render(src, "a.wrl", Severity::Warning, "w", Span::new(21, 25), &[]);
+        let r = render(
+            ("a.wrl", src),
+            Severity::Warning,
+            "w",
+            Span::new(21, 25),
+            &[],
+        );
         assert!(r.contains("2 | # caf\u{FFFD}\n"), "{r}");
         assert!(r.contains("  |      ^\n"), "{r}");
     }

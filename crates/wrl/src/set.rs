@@ -157,7 +157,7 @@ fn edit(
             match (&e, e.span()) {
                 (vrml_parser::EditError::Value(error), _) => {
                     eprintln!("wrl: {}: VALUE is not one VRML field value", a.text);
-                    eprint!("{}", error.render(a.value, "VALUE"));
+                    eprint!("{}", error.render(("VALUE", a.value)));
                 }
                 (_, Some(span)) => {
                     let message = format!("cannot set `{}.{}`: {e}", a.name, a.field);
@@ -201,7 +201,7 @@ fn unknown_def(input: &io::Input, defs: &[vrml_parser::Def<'_, '_>], a: &Assignm
 }
 
 fn render(text: &str, name: &str, message: &str, span: vrml_parser::Span) -> String {
-    vrml_parser::render(text, name, Severity::Error, message, span, &[])
+    vrml_parser::render((name, text), Severity::Error, message, span, &[])
 }
 
 /// Resolve the edited text; print what it has that the file did not (errors, warnings).

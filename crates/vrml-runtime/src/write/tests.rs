@@ -54,7 +54,7 @@ fn written_with(scene: &Scene, options: &WriteOptions) -> String {
     if let Err(e) = vrml_parser::parse(&text) {
         panic!(
             "output does not parse: {}\n{text}",
-            e.render(&text, "out.wrl")
+            e.render(("out.wrl", &text))
         );
     }
     assert_eq!(write(scene, options), text);
