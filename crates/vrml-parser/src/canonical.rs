@@ -1,5 +1,7 @@
 //! The canonical printer behind `wrl fmt`: one statement or field per line, two-space
-//! indentation, numbers as written and wrapped to [`WIDTH`](crate::write::layout::WIDTH) columns (the layout shared with the resolved printer), comments kept.
+//! indentation, numbers as written and wrapped to [`WIDTH`](crate::write::layout::WIDTH)
+//! columns by the fit rule shared with the resolved printer ([`crate::write::layout`]),
+//! comments kept.
 //!
 //! The form is a function of the syntax tree, its comments and its blank lines only, so printing
 //! is idempotent: the output of a second pass equals the first. Layout rules:

@@ -1456,4 +1456,39 @@ mod parallel_tests {
             assert_eq!(crate::workers::spawned(), before + 1);
         }
     }
+
+    /// End to end: `Options::threads: 1` resolves and writes a big mesh with no thread spawned
+    /// from the caller's, and the scene and its text are those of the automatic setting.
+    #[test]
+    fn resolve_and_write_with_one_thread_spawn_none() {
+        let line = "0.125 -1.5 3, 4 5e-1 6,\n";
+        let points = line.repeat(2 * PARALLEL_MIN / line.len());
+        let source = format!(
+            "#VRML V2.0 utf8\nShape {{ geometry PointSet {{ coord Coordinate {{ point [ {points} ] }} }} }}\n"
+        );
+        let document = vrml_parser::parse(&source).unwrap();
+        let one = crate::Options {
+            threads: 1,
+            ..Default::default()
+        };
+        let before = crate::workers::spawned();
+        let alone = crate::resolve(&document, &one).unwrap();
+        let write_one = crate::WriteOptions {
+            threads: 1,
+            ..Default::default()
+        };
+        let text = crate::write(&alone.scene, &write_one);
+        assert_eq!(
+            crate::workers::spawned(),
+            before,
+            "threads: 1 spawned a thread"
+        );
+        let two = crate::Options {
+            threads: 2,
+            ..Default::default()
+        };
+        let both = crate::resolve(&document, &two).unwrap();
+        assert!(crate::workers::spawned() > before);
+        assert_eq!(crate::write(&both.scene, &Default::default()), text);
+    }
 }

@@ -69,7 +69,7 @@ pub struct WriteOptions {
 ///   `field SFNode target USE T`; a declared field always has its value), then `url`,
 ///   `directOutput` and `mustEvaluate` like built-in fields. An instance of an unloaded
 ///   EXTERNPROTO writes the fields its file gave. A node of unknown type, and a browser
-///   extension field, write their [`Kept`] fields in order: text as it was written, one field a
+///   extension field, write their [`Kept`](crate::Kept) fields in order: text as it was written, one field a
 ///   line, and node values like any others.
 ///
 /// # Names
