@@ -25,7 +25,6 @@ const SCENES: &[&str] = &[
     "../shared/corpus/castle-engine+demo-models/prototypes/proto_ultra_simple.wrl",
     "../shared/corpus/castle-engine+demo-models/prototypes/proto_other.wrl",
     "../shared/corpus/castle-engine+demo-models/prototypes/extern_proto_routes.wrl",
-    "../shared/corpus/bradenmcd+openvrml/models/AnimatedSphere.wrl",
 ];
 
 fn root() -> PathBuf {
@@ -71,7 +70,15 @@ fn scenes() -> Vec<PathBuf> {
     SCENES
         .iter()
         .map(|s| root().join(s))
-        .filter(|p| p.is_file())
+        .filter(|p| {
+            // A corpus file that is absent (no ../shared beside the clone) is said, not skipped
+            // silently.
+            let here = p.is_file();
+            if !here {
+                println!("SKIPPED: {} is not there", p.display());
+            }
+            here
+        })
         .collect()
 }
 

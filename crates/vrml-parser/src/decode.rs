@@ -34,7 +34,8 @@ use std::io::Read;
 pub enum NonUtf8 {
     /// Keep each such byte as a private-use character that [`encode`] turns back into the byte
     /// (the default): the lossless printer, and every printer after [`encode`], gives back the
-    /// original bytes. See the [module documentation](self) for why this is lossless.
+    /// original bytes. It is lossless because each such byte becomes one private-use character,
+    /// U+10FF00 + the byte, which no encoding maps anything to.
     #[default]
     Keep,
     /// Read a file that is not valid UTF-8 as text in this encoding (`encoding_rs`: Shift_JIS,

@@ -27,7 +27,7 @@
 //!   document's own declarations.
 //! * [`flatten`] reads a resolved [`vrml_runtime::Scene`]: no prototypes, natives generated,
 //!   DEF names only where a node is shared or routed (`wrl convert --expand`).
-//! * [`write`] / [`write_to`] print either [`Encoding`].
+//! * [`write()`] / [`write_to`] print either [`Encoding`].
 //!
 //! # What changes from VRML97 to X3D
 //! All in `names.rs`, `profile.rs` and the writers, each with its clause: the header and

@@ -6,7 +6,7 @@
 //!   new glTF nodes at each place (a glTF node has one parent) sharing the meshes; Viewpoints
 //!   as perspective cameras (`yfov` = `fieldOfView`, see there); DirectionalLight, PointLight
 //!   and SpotLight through `KHR_lights_punctual`.
-//! * [`mesh`]: one glTF mesh per geometry node and appearance it is drawn with (a geometry
+//! * `mesh`: one glTF mesh per geometry node and appearance it is drawn with (a geometry
 //!   drawn with two appearances gives two glTF meshes that share their accessors); triangles,
 //!   LINES (IndexedLineSet) and POINTS (PointSet) primitives; per-vertex colours as COLOR_0;
 //!   texture coordinates as TEXCOORD_0 with `v = 1 - t`; indices u16 when the mesh has at most
@@ -18,7 +18,7 @@
 //!   `KHR_texture_transform` (or baked into the coordinates where the extension's order of
 //!   operations cannot say it).
 //!
-//! The buffer's layout is computed first ([`buffer`]), then the JSON is written, then the
+//! The buffer's layout is computed first (`buffer`), then the JSON is written, then the
 //! binary data is streamed from the meshes' own arrays: no second copy of the vertex data.
 //!
 //! # Bad input
