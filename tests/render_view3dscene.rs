@@ -91,14 +91,77 @@ const KNOWN: &[(&str, &str)] = &[
         VOLUMETRIC_FOG,
     ),
     (
+        "castle-engine+demo-models/background/background_one_color.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "castle-engine+demo-models/prototypes/proto_nodes.wrl",
+        BITMAP_GLYPHS,
+    ),
+    ("coin3d+coin/models/vrml97/misc/fan-in.wrl", BITMAP_GLYPHS),
+    (
+        "create3000+titania/Library/Tests/Basic/RuntimeNameScopeEXPORT.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "create3000+titania/Library/Tests/Basic/RuntimeNameScopeIMPORT.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "create3000+titania/Library/Tests/Scripting/Route.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/export_example_c++/qt_opengl_example/Untitled.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/typical_vrml_examples/ecmascript/on_off.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/typical_vrml_examples/ecmascript/simple3Dmodeller.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/typical_vrml_examples/ecmascript/teleport_animation.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/typical_vrml_examples/movie_trigger.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/typical_vrml_examples/sound_trigger.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/x3d/CADGeometryPROTO.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/x3d/IntegerSequencerPROTO.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "web3d+Vrml97ToX3dNist/test/TranslationTestScene.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
         "castle-engine+demo-models/navigation/castle_extensions/viewpoint_up_down_fields.wrl",
         "the camera is given by Castle's Viewpoint extension fields `direction` and `up`; VRML97's Viewpoint has `orientation` only (6.53), so the spec's camera looks along -Z",
     ),
 ];
 
+const BITMAP_GLYPHS: &str = "view3dscene draws Text from a 20-pixel bitmap of DejaVu magnified and blurred, an em of size × 20/19 (size is the height of 'Wy' in that bitmap, TTextureFont.RowHeight) and the glyphs a bitmap pixel above the baseline; our outline glyphs (em = size) cannot cover the same pixels (the same layout matched by hand still scores IoU 0.79). Verified on every run: away from the Text shapes the pictures agree";
 const MISSING_PANORAMA: &str = "the Background's panorama images are not in the corpus; 6.5 leaves a face whose image cannot be read empty, so the sky colours show, where view3dscene paints the face white";
 const GEOMETRY_AS_CHILD: &str = "geometry nodes (Text, Box, Sphere) stand directly in a group's children; only child nodes may (4.6.5, Table 4.3: the resolver warns), so nothing is drawn, where view3dscene draws them as if in a Shape";
 const VOLUMETRIC_FOG: &str = "Castle's Fog extension `volumetric` (fog by height along volumetricDirection); VRML97's Fog (6.19) fogs by distance from the viewer, which is what is drawn";
+
+/// How much wider and taller than our glyphs the rectangle around a Text is taken, on each
+/// side, as a share of its size and in pixels ([`text_rects`]).
+const GLYPH_MARGIN: f32 = 0.06;
+const GLYPH_PIXELS: f32 = 6.0;
 
 /// A pixel is background when no channel differs from the background alone by more than this.
 const BACKGROUND: i32 = 4;
@@ -298,8 +361,55 @@ fn view3dscene(file: &Path, width: u32, height: u32, cache: &Path) -> Option<Pee
     })
 }
 
-/// Our picture of `file` and of its background alone (same camera), or why there is none.
-fn ours(file: &Path, width: u32, height: u32) -> Result<(Image, Image, usize), String> {
+/// Where the Text shapes are on the picture: for each place of a Text node, the pixel
+/// rectangle `[x0, y0, x1, y1]` around its glyphs, widened by [`GLYPH_MARGIN`] of its size and
+/// [`GLYPH_PIXELS`] on every side, so that it also holds view3dscene's glyphs of the same
+/// strings (up to 5 % wider, a bitmap pixel higher, blurred). `None` when a Text reaches behind
+/// the eye (its rectangle is unbounded) and so the text cannot be told apart from the rest.
+fn text_rects(
+    scene: &vrml_runtime::Scene,
+    tessellation: &vrml_geometry::Tessellation,
+    camera: &Camera,
+    width: u32,
+    height: u32,
+) -> Option<Vec<[f32; 4]>> {
+    let (w, h) = (width as f32, height as f32);
+    // The renderer's projection (vrml-render camera.rs): fieldOfView spans the smaller side.
+    let t = (camera.field_of_view / 2.0).tan();
+    let (tan_x, tan_y) = if w >= h {
+        (t * w / h, t)
+    } else {
+        (t, t * h / w)
+    };
+    let view = glam::Mat4::from_rotation_translation(camera.orientation, camera.position).inverse();
+    let mut rects = Vec::new();
+    for instance in &tessellation.instances {
+        let mesh = &tessellation.meshes[instance.mesh.index()];
+        if scene.node(mesh.node).type_name() != "Text" || mesh.positions.is_empty() {
+            continue;
+        }
+        let (mut x0, mut y0, mut x1, mut y1) = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
+        for &p in &mesh.positions {
+            let v = view.transform_point3(instance.world.transform_point3(glam::Vec3::from(p)));
+            if -v.z <= 1e-6 {
+                return None;
+            }
+            let x = (v.x / tan_x / -v.z + 1.0) * 0.5 * w;
+            let y = (1.0 - v.y / tan_y / -v.z) * 0.5 * h;
+            (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
+        }
+        let (mx, my) = (
+            GLYPH_MARGIN * (x1 - x0) + GLYPH_PIXELS,
+            GLYPH_MARGIN * (y1 - y0) + GLYPH_PIXELS,
+        );
+        rects.push([x0 - mx, y0 - my, x1 + mx, y1 + my]);
+    }
+    Some(rects)
+}
+
+/// Our picture of `file`, of its background alone (same camera), and where its Text shapes
+/// are ([`text_rects`]), or why there is none.
+fn ours(file: &Path, width: u32, height: u32) -> Result<Ours, String> {
     let bytes = std::fs::read(file).map_err(|e| e.to_string())?;
     let text = vrml_parser::decode(&bytes, &vrml_parser::Options::default())
         .map_err(|e| format!("decode: {e}"))?;
@@ -352,7 +462,20 @@ fn ours(file: &Path, width: u32, height: u32) -> Result<(Image, Image, usize), S
         .map_err(|e| e.to_string())?;
     let background = vrml_render::render_background(&scene, rendered.camera, &options)
         .map_err(|e| e.to_string())?;
-    Ok((rendered.image, background.image, rendered.warnings.len()))
+    let text = text_rects(&scene, &tessellation, &rendered.camera, width, height);
+    Ok(Ours {
+        image: rendered.image,
+        background: background.image,
+        text,
+    })
+}
+
+/// What [`ours`] makes of a scene.
+struct Ours {
+    image: Image,
+    background: Image,
+    /// Pixel rectangles around the Text shapes ([`text_rects`]).
+    text: Option<Vec<[f32; 4]>>,
 }
 
 /// The comparison of two pictures of one scene.
@@ -400,13 +523,17 @@ fn covered_near(d: &[i32], width: usize, i: usize) -> bool {
     })
 }
 
-/// The scores of two pictures of one scene: strict, and with the edge tolerance.
-fn compare(ours: &Image, peer: &Image, background: &Image) -> (Score, Score) {
+/// The scores of two pictures of one scene: strict, and with the edge tolerance, over the
+/// pixels that are not `left_out` (all of them when it is empty).
+fn compare(ours: &Image, peer: &Image, background: &Image, left_out: &[bool]) -> (Score, Score) {
     let a = distance(ours, background);
     let b = distance(peer, background);
     let width = ours.width as usize;
     let (mut agree, mut strict_clash, mut clash, mut sum) = (0u64, 0u64, 0u64, 0u64);
     for (i, (&x, &y)) in a.iter().zip(&b).enumerate() {
+        if left_out.get(i).copied().unwrap_or(false) {
+            continue;
+        }
         let strict = (x > COVERED && y <= BACKGROUND) || (y > COVERED && x <= BACKGROUND);
         if strict {
             strict_clash += 1;
@@ -445,6 +572,23 @@ fn compare(ours: &Image, peer: &Image, background: &Image) -> (Score, Score) {
             color,
         },
     )
+}
+
+/// The pixels inside any of `rects` (`[x0, y0, x1, y1]`, pixel coordinates), as a mask.
+fn mask(rects: &[[f32; 4]], width: u32, height: u32) -> Vec<bool> {
+    let (w, h) = (width as usize, height as usize);
+    let mut out = vec![false; w * h];
+    let clamp = |v: f32, n: usize| (v.max(0.0) as usize).min(n);
+    for r in rects {
+        let (x0, x1) = (clamp(r[0].floor(), w), clamp(r[2].ceil(), w));
+        let (y0, y1) = (clamp(r[1].floor(), h), clamp(r[3].ceil(), h));
+        for y in y0..y1 {
+            out[y * w + x0..y * w + x1]
+                .iter_mut()
+                .for_each(|m| *m = true);
+        }
+    }
+    out
 }
 
 /// Whether the text has a `Text` node (the word, then `{` after optional white space).
@@ -546,22 +690,40 @@ fn renders_agree_with_view3dscene() {
             None => continue,
         };
         match ours(&file, width, height) {
-            Ok((image, background, _)) => {
-                let (strict, score) = compare(&image, &peer, &background);
+            Ok(ours) => {
+                let (image, background) = (&ours.image, &ours.background);
+                let (strict, score) = compare(image, &peer, background, &[]);
+                // The same comparison away from the Text shapes, where there are some.
+                let outside = ours
+                    .text
+                    .as_ref()
+                    .filter(|rects| !rects.is_empty())
+                    .map(|rects| compare(image, &peer, background, &mask(rects, width, height)).1);
                 let source =
                     String::from_utf8_lossy(&std::fs::read(&file).unwrap_or_default()).into_owned();
                 let name = path.replace('/', "_").replace(".wrl", ".png");
-                let _ = std::fs::write(worst_dir.join(name), side_by_side(&image, &peer).png());
+                let _ = std::fs::write(worst_dir.join(name), side_by_side(image, &peer).png());
                 if let Some((_, why)) = KNOWN.iter().find(|(p, _)| p == path) {
-                    known.push((path.to_string(), score, why));
-                    continue;
+                    // A difference of glyphs alone: only while the rest of the picture agrees.
+                    let holds = *why != BITMAP_GLYPHS || outside.is_some_and(|o| o.passes());
+                    if holds {
+                        known.push((path.to_string(), score, why));
+                        continue;
+                    }
+                    common::report(&format!(
+                        "{path}: listed as a difference of glyphs alone, but the pictures differ away from the Text too; compared"
+                    ));
                 }
                 if all || !score.passes() {
                     common::report(&format!(
-                        "{path}: IoU {:.3} (strict {:.3}), colour {:.1}{}",
+                        "{path}: IoU {:.3} (strict {:.3}), colour {:.1}{}{}",
                         score.iou,
                         strict.iou,
                         score.color,
+                        outside.map_or(String::new(), |o| format!(
+                            "; away from the Text: IoU {:.3}, colour {:.1}",
+                            o.iou, o.color
+                        )),
                         if score.passes() { "" } else { "  FAIL" }
                     ));
                 }
