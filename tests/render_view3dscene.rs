@@ -12,6 +12,11 @@
 //! ([`KNOWN`], each with its reason) are left out of the count. The test prints the
 //! distribution and the ten worst scenes.
 //!
+//! Text: where a scene has Text shapes, it is also compared away from them (their pixel
+//! rectangles, [`text_rects`], left out). A scene listed with [`BITMAP_GLYPHS`] (view3dscene's
+//! bitmap glyphs are its only difference) is left out only while that comparison passes;
+//! otherwise it is counted, with a line saying so.
+//!
 //! Which pixels are background: a pixel is background when every channel is within
 //! [`BACKGROUND`] of the picture of the background alone (our Background drawn from the same
 //! camera, which is view3dscene's dark grey where the scene has none), covered when some channel
@@ -37,8 +42,8 @@ use vrml_render::{Camera, Image, Options, TextureMode};
 use vrml_runtime::FileLoader;
 
 /// The share of compared scenes that must agree. The target is 0.9; the whole corpus
-/// reaches 0.81 today (218 of 268; 0.90 without the scenes with Text, README, Rendering) and
-/// this test's sample 27 of 33, so this floor guards what is reached until the remaining
+/// reaches 0.877 today (222 of 253; 0.921 without the scenes with Text, README, Rendering) and
+/// this test's sample 27 of 31 (two of its 33 drawn scenes are left out as Text glyph differences), so this floor guards what is reached until the remaining
 /// differences (listed there) are closed.
 const MIN_AGREEING: f64 = 0.8;
 
@@ -153,7 +158,7 @@ const KNOWN: &[(&str, &str)] = &[
     ),
 ];
 
-const BITMAP_GLYPHS: &str = "view3dscene draws Text from a 20-pixel bitmap of DejaVu magnified and blurred, an em of size × 20/19 (size is the height of 'Wy' in that bitmap, TTextureFont.RowHeight) and the glyphs a bitmap pixel above the baseline; our outline glyphs (em = size) cannot cover the same pixels (the same layout matched by hand still scores IoU 0.79). Verified on every run: away from the Text shapes the pictures agree";
+const BITMAP_GLYPHS: &str = "view3dscene draws Text from a 20-pixel bitmap of DejaVu magnified and blurred, an em of size × 20/19 (size is the height of 'Wy' in that bitmap, TTextureFont.RowHeight), advances rounded to whole bitmap pixels (lines 3.5 to 5 % longer than ours) and the glyphs about a bitmap pixel above the baseline; our outline glyphs (em = size) cannot cover the same pixels (the same layout matched by hand still scores IoU 0.79). Verified on every run: away from the Text shapes the pictures agree";
 const MISSING_PANORAMA: &str = "the Background's panorama images are not in the corpus; 6.5 leaves a face whose image cannot be read empty, so the sky colours show, where view3dscene paints the face white";
 const GEOMETRY_AS_CHILD: &str = "geometry nodes (Text, Box, Sphere) stand directly in a group's children; only child nodes may (4.6.5, Table 4.3: the resolver warns), so nothing is drawn, where view3dscene draws them as if in a Shape";
 const VOLUMETRIC_FOG: &str = "Castle's Fog extension `volumetric` (fog by height along volumetricDirection); VRML97's Fog (6.19) fogs by distance from the viewer, which is what is drawn";

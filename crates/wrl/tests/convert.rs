@@ -331,7 +331,11 @@ fn glb_and_gltf_are_written() {
     convert(&input, &dir.join("a.glb"), &[]);
     let glb = std::fs::read(dir.join("a.glb")).unwrap();
     assert!(glb.starts_with(b"glTF"), "the .glb magic");
-    assert_eq!(u32::from_le_bytes(glb[4..8].try_into().unwrap()), 2, "glTF 2");
+    assert_eq!(
+        u32::from_le_bytes(glb[4..8].try_into().unwrap()),
+        2,
+        "glTF 2"
+    );
     let length = u32::from_le_bytes(glb[8..12].try_into().unwrap()) as usize;
     assert_eq!(length, glb.len(), "the header's length is the file's");
     convert(&input, &dir.join("a.gltf"), &[]);
@@ -341,14 +345,22 @@ fn glb_and_gltf_are_written() {
     // The DEF'd Transform is a named node with its translation; the Box one mesh of 12
     // triangles (36 indices) on 24 corners (a normal per face).
     let nodes = json["nodes"].as_array().unwrap();
-    let up = nodes.iter().find(|n| n["name"] == "Up").expect("a node named Up");
+    let up = nodes
+        .iter()
+        .find(|n| n["name"] == "Up")
+        .expect("a node named Up");
     assert_eq!(up["translation"], serde_json::json!([0.0, 1.0, 0.0]));
     assert_eq!(json["meshes"].as_array().unwrap().len(), 1);
     let primitive = &json["meshes"][0]["primitives"][0];
     let accessor = |i: &serde_json::Value| &json["accessors"][i.as_u64().unwrap() as usize];
     assert_eq!(accessor(&primitive["indices"])["count"], 36);
     assert_eq!(accessor(&primitive["attributes"]["POSITION"])["count"], 24);
-    assert!(json["buffers"][0]["uri"].as_str().unwrap().starts_with("data:"));
+    assert!(
+        json["buffers"][0]["uri"]
+            .as_str()
+            .unwrap()
+            .starts_with("data:")
+    );
 }
 
 /// Every valid corpus file: its STL has `wrl stats`' triangle count and (summed here from the
