@@ -247,6 +247,39 @@ pub fn tessellate(text: &Text, style: &FontStyle, options: &TextOptions) -> Tess
     Tessellated { mesh, warnings }
 }
 
+/// The advance width of each character of `string`, in ems, in the face that `style`'s family
+/// and style choose (0 for a character the face lacks or a control character): the natural
+/// widths a line is laid out with (6.20.3), before `length` and `maxExtent`. For callers that
+/// measure lines without tessellating them.
+///
+/// ```
+/// use vrml_geometry::text::{advances, FontStyle};
+///
+/// let widths = advances(&FontStyle { family: vec!["TYPEWRITER".into()], ..FontStyle::default() }, "Wi");
+/// assert_eq!(widths[0], widths[1], "TYPEWRITER is fixed pitch");
+/// ```
+pub fn advances(style: &FontStyle, string: &str) -> Vec<f32> {
+    let mut ignored = Vec::new();
+    let family = font::family(&style.family, &mut ignored);
+    let face_style = font::style(&style.style, &mut ignored);
+    let Ok(face) = ttf_parser::Face::parse(face_data(family, face_style), 0) else {
+        return vec![0.0; string.chars().count()];
+    };
+    let em = f32::from(face.units_per_em().max(1));
+    string
+        .chars()
+        .map(|c| {
+            let id = if c.is_control() {
+                None
+            } else {
+                face.glyph_index(c)
+            };
+            id.and_then(|id| face.glyph_hor_advance(id))
+                .map_or(0.0, |a| f32::from(a) / em)
+        })
+        .collect()
+}
+
 /// The numeric fields, each in its range (6.20.1, 6.47.1) or replaced, with a warning.
 struct Numbers {
     size: f32,

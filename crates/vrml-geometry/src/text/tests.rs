@@ -998,3 +998,28 @@ fn overlapping_and_reversed_contours_fill_as_a_rasteriser_would() {
     let (a, b) = (filled(&upright, 'ΰ'), filled(&oblique, 'ΰ'));
     assert!((a - b).abs() < 0.02 * a, "{a} vs {b}");
 }
+
+#[test]
+fn advances_are_the_widths_lines_are_laid_out_with() {
+    // SERIF (the default): the same advances the END justification moves a line by.
+    let widths = super::advances(&FontStyle::default(), "VRML");
+    assert_eq!(widths.len(), 4);
+    assert!(close(widths.iter().sum(), advance_sum("VRML"), 1e-6));
+    let style = |justify: &str| FontStyle {
+        justify: vec![justify.into()],
+        ..FontStyle::default()
+    };
+    let text = lines(&["VRML"]);
+    let shift =
+        bbox(&run(&text, &style("BEGIN")).mesh)[0] - bbox(&run(&text, &style("END")).mesh)[0];
+    assert!(close(shift, widths.iter().sum(), 1e-5));
+    // The family and style are chosen as for the glyphs; a missing character takes no space.
+    let mono = super::advances(&family("TYPEWRITER"), "Wi\u{1}\u{10FFFF}");
+    assert!(close(mono[0], mono[1], 0.0) && mono[0] > 0.5, "{mono:?}");
+    assert_eq!(&mono[2..], &[0.0, 0.0]);
+    let bold = FontStyle {
+        style: "BOLD".into(),
+        ..FontStyle::default()
+    };
+    assert!(super::advances(&bold, "m")[0] > super::advances(&FontStyle::default(), "m")[0]);
+}
