@@ -153,6 +153,43 @@ const KNOWN: &[(&str, &str)] = &[
         BITMAP_GLYPHS,
     ),
     (
+        "castle-engine+demo-models/prototypes/proto_nested_expand.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "castle-engine+demo-models/vrml_2/backface_culling.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "castle-engine+demo-models/vrml_2/castle_extensions/inline_load_control_test_2.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "castle-engine+demo-models/vrml_2/cones_gzipped_but_with_normal_extension.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/export_example_c/opengl_example/Untitled.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/typical_vrml_examples/forward_kinematic_animation.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/typical_vrml_examples/touch_trigger.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/typical_vrml_examples/transform_animation.wrl",
+        BITMAP_GLYPHS,
+    ),
+    (
+        "mufti11+white_dune/docs/typical_vrml_examples/visibilty_trigger.wrl",
+        BITMAP_GLYPHS,
+    ),
+    ("web3d+Vrml97ToX3dNist/test/NewShape.wrl", BITMAP_GLYPHS),
+    (
         "castle-engine+demo-models/navigation/castle_extensions/viewpoint_up_down_fields.wrl",
         "the camera is given by Castle's Viewpoint extension fields `direction` and `up`; VRML97's Viewpoint has `orientation` only (6.53), so the spec's camera looks along -Z",
     ),
@@ -163,8 +200,8 @@ const MISSING_PANORAMA: &str = "the Background's panorama images are not in the 
 const GEOMETRY_AS_CHILD: &str = "geometry nodes (Text, Box, Sphere) stand directly in a group's children; only child nodes may (4.6.5, Table 4.3: the resolver warns), so nothing is drawn, where view3dscene draws them as if in a Shape";
 const VOLUMETRIC_FOG: &str = "Castle's Fog extension `volumetric` (fog by height along volumetricDirection); VRML97's Fog (6.19) fogs by distance from the viewer, which is what is drawn";
 
-/// How much wider and taller than our glyphs the rectangle around a Text is taken, on each
-/// side, as a share of its size and in pixels ([`text_rects`]).
+/// How much wider than our glyphs the rectangle around a Text is taken on each side, as a
+/// share of its width, and how many pixels more on every side ([`text_rects`]).
 const GLYPH_MARGIN: f32 = 0.06;
 const GLYPH_PIXELS: f32 = 6.0;
 
@@ -267,51 +304,65 @@ fn castle_bounds(
     out
 }
 
-/// Castle's box of a Text node (Text_LocalBoundingBox): along x the widest line (here the
-/// ink's extent) placed by the major justification; along y whole lines of `size * spacing`,
-/// by the minor justification, the first baseline at 0 for FIRST lowered by the font's
-/// descender (DejaVu: 0.236 of a font height of 1.164 em).
+/// Castle's box of a Text node (Text_LocalBoundingBox), as view3dscene 4.2 frames it (measured:
+/// a one-line and a three-line Text without a Viewpoint, in every minor justification, framed
+/// alike around the glyphs). Castle draws a 20-pixel DejaVu bitmap scaled by `size` / 19 (19
+/// pixels is the height of "Wy" in it, TCastleFont.RowHeight), each glyph advancing by its
+/// advance rounded to whole pixels; along x the widest line so measured, placed by the major
+/// justification; along y whole rows of `size × spacing`, by the minor justification, the
+/// baselines a "descend" of 3 bitmap pixels × spacing above the row's bottom (FIRST: the first
+/// baseline on y = 0).
 fn castle_text_box(
     scene: &vrml_runtime::Scene,
     text: &vrml_runtime::Node,
     min: glam::Vec3,
     max: glam::Vec3,
 ) -> [glam::Vec3; 2] {
-    let lines = text
+    /// Castle's bitmap font: pixels per em, RowHeight and Descend (same in all three families).
+    const EM: f32 = 20.0;
+    const ROW: f32 = 19.0;
+    const DESCEND: f32 = 3.0;
+    let strings = text
         .field("string")
         .and_then(|v| v.as_str_slice())
-        .map_or(1, |s| s.len().max(1)) as f32;
+        .unwrap_or(&[]);
+    let lines = strings.len().max(1) as f32;
     let style = text
         .field("fontStyle")
         .and_then(|v| v.as_node())
         .map(|id| scene.node(id));
-    let number = |name: &str, default: f32| {
-        style
-            .and_then(|s| s.field(name))
-            .and_then(|v| v.as_f32())
-            .unwrap_or(default)
-    };
-    let (size, spacing) = (number("size", 1.0), number("spacing", 1.0));
-    let justify: Vec<String> = style
-        .and_then(|s| s.field("justify"))
-        .and_then(|v| v.as_str_slice())
-        .map_or_else(Vec::new, <[String]>::to_vec);
-    let major = justify.first().map_or("BEGIN", String::as_str);
-    let minor = justify.get(1).map_or("FIRST", String::as_str);
-    let width = max.x - min.x;
+    let font = style.map_or_else(vrml_geometry::text::FontStyle::default, |s| {
+        vrml_geometry::text::FontStyle::from_node(s)
+    });
+    let (size, spacing) = (font.size, font.spacing);
+    let scale = size / ROW;
+    let width = strings
+        .iter()
+        .map(|s| {
+            vrml_geometry::text::advances(&font, s)
+                .iter()
+                .map(|a| (a * EM).round())
+                .sum::<f32>()
+                * scale
+        })
+        .fold(0.0, f32::max);
+    let major = font.justify.first().map_or("BEGIN", String::as_str);
+    let minor = font.justify.get(1).map_or("FIRST", String::as_str);
     let (x0, x1) = match major {
         "MIDDLE" => (-width / 2.0, width / 2.0),
         "END" => (-width, 0.0),
-        _ => (0.0, max.x.max(0.0)),
+        _ => (0.0, width),
     };
     let line = size * spacing;
-    let descend = size * 0.236 / 1.164 * spacing;
+    let descend = DESCEND * scale * spacing;
     let (y0, y1) = match minor {
         "BEGIN" => (-lines * line, 0.0),
         "END" => (0.0, lines * line),
-        "MIDDLE" => (min.y, max.y),
+        "MIDDLE" => (-lines * line / 2.0, lines * line / 2.0),
         _ => (-(lines - 1.0) * line - descend, line - descend),
     };
+    // An empty Text (no glyphs) has no box; the caller only calls this for drawn ones.
+    let _ = (min, max);
     [glam::Vec3::new(x0, y0, 0.0), glam::Vec3::new(x1, y1, 0.0)]
 }
 
@@ -367,9 +418,10 @@ fn view3dscene(file: &Path, width: u32, height: u32, cache: &Path) -> Option<Pee
 }
 
 /// Where the Text shapes are on the picture: for each place of a Text node, the pixel
-/// rectangle `[x0, y0, x1, y1]` around its glyphs, widened by [`GLYPH_MARGIN`] of its size and
-/// [`GLYPH_PIXELS`] on every side, so that it also holds view3dscene's glyphs of the same
-/// strings (up to 5 % wider, a bitmap pixel higher, blurred). `None` when a Text reaches behind
+/// rectangle `[x0, y0, x1, y1]` around its glyphs, widened on every side by three of
+/// view3dscene's bitmap pixels and [`GLYPH_PIXELS`], and along x by [`GLYPH_MARGIN`] of its
+/// width, so that it also holds view3dscene's glyphs of the same strings (lines up to 5 %
+/// longer, glyphs a bitmap pixel higher, blurred over about one more). `None` when a Text reaches behind
 /// the eye (its rectangle is unbounded) and so the text cannot be told apart from the rest.
 fn text_rects(
     scene: &vrml_runtime::Scene,
@@ -403,9 +455,25 @@ fn text_rects(
             let y = (1.0 - v.y / tan_y / -v.z) * 0.5 * h;
             (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
         }
+        // view3dscene's bitmap pixel (size / 19, castle_text_box) on the picture: its glyphs sit
+        // about one above ours and blur over about one more, so three of them.
+        let local = mesh
+            .positions
+            .iter()
+            .fold([f32::MAX, f32::MIN], |[lo, hi], p| {
+                [lo.min(p[1]), hi.max(p[1])]
+            });
+        let size = scene
+            .node(mesh.node)
+            .field("fontStyle")
+            .and_then(|v| v.as_node())
+            .map_or(1.0, |id| {
+                vrml_geometry::text::FontStyle::from_node(scene.node(id)).size
+            });
+        let bitmap = size / 19.0 * (y1 - y0) / (local[1] - local[0]).max(1e-6);
         let (mx, my) = (
-            GLYPH_MARGIN * (x1 - x0) + GLYPH_PIXELS,
-            GLYPH_MARGIN * (y1 - y0) + GLYPH_PIXELS,
+            GLYPH_MARGIN * (x1 - x0) + 3.0 * bitmap + GLYPH_PIXELS,
+            3.0 * bitmap + GLYPH_PIXELS,
         );
         rects.push([x0 - mx, y0 - my, x1 + mx, y1 + my]);
     }
@@ -596,15 +664,6 @@ fn mask(rects: &[[f32; 4]], width: u32, height: u32) -> Vec<bool> {
     out
 }
 
-/// Whether the text has a `Text` node (the word, then `{` after optional white space).
-fn uses_text(source: &str) -> bool {
-    source.match_indices("Text").any(|(i, _)| {
-        let before = source[..i].chars().next_back();
-        let after = source[i + 4..].trim_start();
-        !before.is_some_and(|c| c.is_alphanumeric() || c == '_') && after.starts_with('{')
-    })
-}
-
 /// Put ours and view3dscene's side by side, for looking at the worst cases.
 fn side_by_side(ours: &Image, peer: &Image) -> Image {
     let (w, h) = (ours.width as usize, ours.height as usize);
@@ -704,8 +763,6 @@ fn renders_agree_with_view3dscene() {
                     .as_ref()
                     .filter(|rects| !rects.is_empty())
                     .map(|rects| compare(image, &peer, background, &mask(rects, width, height)).1);
-                let source =
-                    String::from_utf8_lossy(&std::fs::read(&file).unwrap_or_default()).into_owned();
                 let name = path.replace('/', "_").replace(".wrl", ".png");
                 let _ = std::fs::write(worst_dir.join(name), side_by_side(image, &peer).png());
                 if let Some((_, why)) = KNOWN.iter().find(|(p, _)| p == path) {
@@ -732,7 +789,9 @@ fn renders_agree_with_view3dscene() {
                         if score.passes() { "" } else { "  FAIL" }
                     ));
                 }
-                scores.push((path.to_string(), strict, score, uses_text(&source)));
+                // With Text: some Text shape is drawn (from PROTOs, Inlines and gzipped files too).
+                let has_text = ours.text.as_ref().is_none_or(|rects| !rects.is_empty());
+                scores.push((path.to_string(), strict, score, has_text));
             }
             Err(why) => unrendered.push((path.to_string(), why)),
         }
