@@ -42,9 +42,9 @@ use vrml_render::{Camera, Image, Options, TextureMode};
 use vrml_runtime::FileLoader;
 
 /// The share of compared scenes that must agree. The target is 0.9; the whole corpus
-/// reaches 0.877 today (222 of 253; 0.921 without the scenes with Text, README, Rendering) and
-/// this test's sample 27 of 31 (two of its 33 drawn scenes are left out as Text glyph differences), so this floor guards what is reached until the remaining
-/// differences (listed there) are closed.
+/// reaches 0.914 today (222 of 243; README, Rendering) and this test's sample 27 of 30 (three
+/// of its 33 drawn scenes are left out as Text glyph differences), so this floor guards what
+/// is reached until the remaining differences (listed there) are closed.
 const MIN_AGREEING: f64 = 0.8;
 
 /// Scenes where view3dscene departs from VRML97 and we keep the spec's picture, left out of the
