@@ -31,8 +31,10 @@
 //! * Layout follows 6.20.3 and Tables 6.2 to 6.5 with metric edges, not ink: a line runs from
 //!   its pen start to the sum of its advances, and reaches the font's typographic ascender
 //!   (0.76 × size) above its baseline and descender (0.24 × size) below, one size in all; a
-//!   vertical line is one size wide (`layout.rs`). view3dscene takes the taller hhea ascender
-//!   (0.93 × size) as the top edge, so its minor BEGIN sits 0.17 × size lower.
+//!   vertical line is one size wide (`layout.rs`). view3dscene (measured, README "Rendering")
+//!   makes a line one `size × spacing` row with the baseline 0.16 × size above its bottom, so
+//!   its baselines lie 0.07 × size lower for minor BEGIN and 0.08 × size lower for END; its
+//!   glyphs are a 20-pixel bitmap whose "Wy" is `size` tall (an em of size × 20/19).
 //!   `length` and `maxExtent` scale lines along the major axis, glyphs included (6.47.1
 //!   allows scaling or changing the spacing; scaling also works for a line of one character).
 //! * Texture coordinates (6.47.3): s = (x − x₀) / size, t = (y − y₀) / size, where (x₀, y₀) is
