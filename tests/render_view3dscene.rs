@@ -289,7 +289,7 @@ fn castle_bounds(
         let geometry = scene.node(mesh.node);
         if geometry.type_name() == "Text" {
             // Castle's box of a Text is its layout, not its ink (Text_LocalBoundingBox).
-            [min, max] = castle_text_box(scene, geometry, min, max);
+            [min, max] = castle_text_box(scene, geometry);
         }
         for corner in 0..8 {
             let pick = |bit: usize, lo: f32, hi: f32| if corner & bit == 0 { lo } else { hi };
@@ -312,12 +312,7 @@ fn castle_bounds(
 /// justification; along y whole rows of `size × spacing`, by the minor justification, the
 /// baselines a "descend" of 3 bitmap pixels × spacing above the row's bottom (FIRST: the first
 /// baseline on y = 0).
-fn castle_text_box(
-    scene: &vrml_runtime::Scene,
-    text: &vrml_runtime::Node,
-    min: glam::Vec3,
-    max: glam::Vec3,
-) -> [glam::Vec3; 2] {
+fn castle_text_box(scene: &vrml_runtime::Scene, text: &vrml_runtime::Node) -> [glam::Vec3; 2] {
     /// Castle's bitmap font: pixels per em, RowHeight and Descend (same in all three families).
     const EM: f32 = 20.0;
     const ROW: f32 = 19.0;
@@ -361,8 +356,6 @@ fn castle_text_box(
         "MIDDLE" => (-lines * line / 2.0, lines * line / 2.0),
         _ => (-(lines - 1.0) * line - descend, line - descend),
     };
-    // An empty Text (no glyphs) has no box; the caller only calls this for drawn ones.
-    let _ = (min, max);
     [glam::Vec3::new(x0, y0, 0.0), glam::Vec3::new(x1, y1, 0.0)]
 }
 
