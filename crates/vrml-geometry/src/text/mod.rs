@@ -31,8 +31,10 @@
 //! * Layout follows 6.20.3 and Tables 6.2 to 6.5 with metric edges, not ink: a line runs from
 //!   its pen start to the sum of its advances, and reaches the font's typographic ascender
 //!   (0.76 × size) above its baseline and descender (0.24 × size) below, one size in all; a
-//!   vertical line is one size wide (`layout.rs`). view3dscene takes the taller hhea ascender
-//!   (0.93 × size) as the top edge, so its minor BEGIN sits 0.17 × size lower.
+//!   vertical line is one size wide (`layout.rs`). view3dscene (measured, README "Rendering")
+//!   makes a line one `size × spacing` row with the baseline 0.16 × size above its bottom, so
+//!   its baselines lie 0.07 × size lower for minor BEGIN and 0.08 × size lower for END; its
+//!   glyphs are a 20-pixel bitmap whose "Wy" is `size` tall (an em of size × 20/19).
 //!   `length` and `maxExtent` scale lines along the major axis, glyphs included (6.47.1
 //!   allows scaling or changing the spacing; scaling also works for a line of one character).
 //! * Texture coordinates (6.47.3): s = (x − x₀) / size, t = (y − y₀) / size, where (x₀, y₀) is
@@ -245,6 +247,39 @@ pub fn tessellate(text: &Text, style: &FontStyle, options: &TextOptions) -> Tess
         mesh = TextMesh::default();
     }
     Tessellated { mesh, warnings }
+}
+
+/// The advance width of each character of `string`, in ems, in the face that `style`'s family
+/// and style choose (0 for a character the face lacks or a control character): the natural
+/// widths a line is laid out with (6.20.3), before `length` and `maxExtent`. For callers that
+/// measure lines without tessellating them.
+///
+/// ```
+/// use vrml_geometry::text::{advances, FontStyle};
+///
+/// let widths = advances(&FontStyle { family: vec!["TYPEWRITER".into()], ..FontStyle::default() }, "Wi");
+/// assert_eq!(widths[0], widths[1], "TYPEWRITER is fixed pitch");
+/// ```
+pub fn advances(style: &FontStyle, string: &str) -> Vec<f32> {
+    let mut ignored = Vec::new();
+    let family = font::family(&style.family, &mut ignored);
+    let face_style = font::style(&style.style, &mut ignored);
+    let Ok(face) = ttf_parser::Face::parse(face_data(family, face_style), 0) else {
+        return vec![0.0; string.chars().count()];
+    };
+    let em = f32::from(face.units_per_em().max(1));
+    string
+        .chars()
+        .map(|c| {
+            let id = if c.is_control() {
+                None
+            } else {
+                face.glyph_index(c)
+            };
+            id.and_then(|id| face.glyph_hor_advance(id))
+                .map_or(0.0, |a| f32::from(a) / em)
+        })
+        .collect()
 }
 
 /// The numeric fields, each in its range (6.20.1, 6.47.1) or replaced, with a warning.
