@@ -293,6 +293,20 @@ pub(crate) fn newell(points: &[[f32; 3]], index: &[i32], ks: &[u32]) -> Option<D
     (length.is_finite() && length > 1e-7 * scale).then_some(n)
 }
 
+/// [`newell`] of the triangle `q`, normalised: bit for bit what `newell(..).normalize()`
+/// gives (the same operations in the same order; the length is computed once and reused, as
+/// normalising computes it again the same way).
+#[inline]
+fn newell_triangle(q: [Vec3; 3]) -> Option<Vec3> {
+    let p0 = q[0].as_dvec3();
+    let prev = q[1].as_dvec3() - p0;
+    let next = q[2].as_dvec3() - p0;
+    let scale = 0.0f64.max(prev.length_squared()).max(next.length_squared());
+    let n = DVec3::ZERO + prev.cross(next);
+    let length = n.length();
+    (length.is_finite() && length > 1e-7 * scale).then(|| (n * (1.0 / length)).as_vec3())
+}
+
 /// Tessellate `p`: the vertices (positions, normals, colours if bound, texture coordinates if
 /// asked for), the triangles, and (in `problems`) what was wrong.
 pub(crate) fn tessellate(
@@ -386,6 +400,24 @@ fn build(
     let plain = p.color.is_none() && matches!(p.tex_coord, TexCoord::None);
     kept.each(&mut ks, |f, ks| {
         let n_f = Vec3::from(face_normals[f]);
+        if let (true, 3, Some(s)) = (plain, ks.len(), &smoothing) {
+            // The usual big mesh: triangles, smoothed, no colours or texture coordinates.
+            // What the general path below does for them, without its corner list.
+            let mut t = [0u32; 3];
+            for (slot, &k) in t.iter_mut().zip(ks.iter()) {
+                let v = index[k as usize] as usize;
+                *slot = match s.shared(v) {
+                    Some(n) => weld.only(v, points[v], n),
+                    None => {
+                        let n =
+                            s.normal(v, f, n_f, &face_normals, &mut work, &mut problems.smoothing);
+                        weld.vertex(v, points[v], n.into(), None, None)
+                    }
+                };
+            }
+            out.push(if p.ccw { t } else { [t[0], t[2], t[1]] });
+            return;
+        }
         vertices.clear();
         for &k in ks.iter() {
             let k = k as usize;
@@ -605,9 +637,45 @@ fn face_run(
     let mut ks: Vec<u32> = Vec::with_capacity(16);
     let mut separators = Count::default();
     for_each_face(index, &mut separators, |f, start, end| {
+        let at = first_face + f;
+        if end - start == 3 {
+            // Most faces are triangles: the same checks and the same arithmetic as below
+            // (`corners`, `newell`, normalising), without the corner list.
+            let [a, b, c] = [index[start], index[start + 1], index[start + 2]];
+            if let Some(&v) = [a, b, c]
+                .iter()
+                .find(|&&v| v as u32 as usize >= points.len())
+            {
+                pass.clean = false;
+                pass.out_of_range.add(at, i64::from(v));
+                return;
+            }
+            if a == b || b == c || c == a {
+                pass.clean = false;
+                pass.degenerate.add(at, 0);
+                return;
+            }
+            let q = [a, b, c].map(|v| Vec3::from(points[v as usize]));
+            match newell_triangle(q) {
+                None => {
+                    pass.clean = false;
+                    pass.degenerate.add(at, 0);
+                }
+                Some(n) => {
+                    normals[f] = if ccw { n } else { -n }.into();
+                    pass.triangles += 1;
+                    if want_box {
+                        for q in q {
+                            pass.lo = pass.lo.min(q);
+                            pass.hi = pass.hi.max(q);
+                        }
+                    }
+                }
+            }
+            return;
+        }
         let face = corners(points.len(), index, start, end, &mut ks);
         pass.clean &= matches!(face, Face::Ok) && ks.len() == end - start;
-        let at = first_face + f;
         match face {
             Face::OutOfRange(v) => pass.out_of_range.add(at, i64::from(v)),
             Face::Degenerate => pass.degenerate.add(at, 0),
