@@ -9,7 +9,6 @@
 //! concave faces only, allocates per face), no hashing. A million-vertex mesh costs a few
 //! arrays of one word per corner.
 
-mod by_point;
 mod smooth;
 mod triangulate;
 pub(crate) mod weld;
@@ -357,21 +356,6 @@ fn build(
     limits: Limits,
     problems: &mut Problems,
 ) -> Result<(Vertices, Vec<[u32; 3]>), TooMany> {
-    build_with(p, original, limits, problems, Some(by_point::weld))
-}
-
-/// The pass that welds the usual big mesh's vertices by point.
-type ByPoint = fn(&[[f32; 3]], &Kept, &Smoothing, bool, bool) -> (Vertices, Vec<[u32; 3]>, Count);
-
-/// [`build`], with `by_point` for the meshes it serves (`None`: every mesh in first-use
-/// order, which the tests compare with).
-fn build_with(
-    p: &Polygons,
-    original: &[i32],
-    limits: Limits,
-    problems: &mut Problems,
-    by_point: Option<ByPoint>,
-) -> Result<(Vertices, Vec<[u32; 3]>), TooMany> {
     let points = p.points;
     let index = p.coord_index;
     let mut ks: Vec<u32> = Vec::with_capacity(16);
@@ -401,20 +385,6 @@ fn build_with(
 
     let box_axes = box_mapping(lo, hi);
 
-    // Without colours and texture coordinates, a point whose corners share one normal has one
-    // vertex.
-    let plain = p.color.is_none() && matches!(p.tex_coord, TexCoord::None);
-    if let (true, Some(s), Some(by_point)) = (plain, &smoothing, by_point)
-        && !index.is_empty()
-        && !points.is_empty()
-        && s.total_work() <= s.work_left
-    {
-        // Pass 3 for the usual big mesh, on all cores, vertices numbered by point.
-        let (vertices, out, failed) = by_point(points, &kept, s, p.convex, p.ccw);
-        problems.triangulation = failed;
-        return Ok((vertices, out));
-    }
-
     // Pass 3: corners to vertices, faces to triangles.
     let mut weld = Weld::new(
         points.len(),
@@ -425,6 +395,9 @@ fn build_with(
     let mut vertices: Vec<u32> = Vec::with_capacity(16);
     let mut scratch = triangulate::Scratch::default();
     let mut work = smoothing.as_ref().map_or(0, |s| s.work_left);
+    // Without colours and texture coordinates, a point whose corners share one normal has one
+    // vertex.
+    let plain = p.color.is_none() && matches!(p.tex_coord, TexCoord::None);
     kept.each(&mut ks, |f, ks| {
         let n_f = Vec3::from(face_normals[f]);
         if let (true, 3, Some(s)) = (plain, ks.len(), &smoothing) {
@@ -834,102 +807,6 @@ impl BoxAxes {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// The mesh of a smoothed plain IndexedFaceSet, welded by point on any number of threads,
-    /// is the first-use mesh with its vertices renumbered: the same number of vertices, the
-    /// same triangles (each corner the same position and normal, bit for bit), in the same
-    /// order; with crease points, quads, a concave face, a face that comes back to a point,
-    /// `ccw FALSE`.
-    #[test]
-    fn welding_by_point_renumbers_the_first_use_mesh() {
-        let n: i32 = 90;
-        let mut seed = 7u32;
-        let mut next = || {
-            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
-            (seed >> 8) as f32 / (1 << 24) as f32
-        };
-        let points: Vec<[f32; 3]> = (0..n * n)
-            .map(|k| [(k % n) as f32, next() * 1.5, (k / n) as f32])
-            .collect();
-        let mut index = Vec::new();
-        for i in 0..n - 1 {
-            for j in 0..n - 1 {
-                let (v, w) = (i * n + j, (i + 1) * n + j);
-                if (i + j) % 5 == 0 {
-                    index.extend_from_slice(&[v, w, w + 1, v + 1, -1]);
-                } else {
-                    index.extend_from_slice(&[v, w, v + 1, -1, v + 1, w, w + 1, -1]);
-                }
-            }
-        }
-        // A concave face, and one that visits point 0 twice.
-        index.extend_from_slice(&[
-            0,
-            2 * n,
-            2 * n + 2,
-            n + 1,
-            2,
-            -1,
-            0,
-            n,
-            n + 1,
-            0,
-            1,
-            n - 1,
-            -1,
-        ]);
-        for (ccw, convex, crease) in [(true, true, 0.7), (false, false, 1.2), (true, true, 4.0)] {
-            let p = Polygons {
-                points: &points,
-                coord_index: &index,
-                color: None,
-                normal: None,
-                tex_coord: TexCoord::None,
-                ccw,
-                convex,
-                crease_angle: crease,
-            };
-            let limits = Limits {
-                triangles: usize::MAX,
-                smoothing_work: 1 << 30,
-            };
-            let expand = |by: Option<ByPoint>| {
-                let mut problems = Problems::default();
-                let (v, t) = build_with(&p, &index, limits, &mut problems, by).expect("fits");
-                let corners: Vec<[[u32; 3]; 2]> = t
-                    .iter()
-                    .flatten()
-                    .map(|&i| {
-                        let i = i as usize;
-                        [
-                            v.positions[i].map(f32::to_bits),
-                            v.normals[i].map(f32::to_bits),
-                        ]
-                    })
-                    .collect();
-                (v.positions.len(), corners, problems)
-            };
-            let first_use = expand(None);
-            // Crease points have more than one vertex (below π), none at all otherwise.
-            assert!(
-                (first_use.0 > points.len()) == (crease < 3.0),
-                "{}",
-                first_use.0
-            );
-            let ways: [ByPoint; 4] = [
-                |a, b, c, d, e| by_point::weld_on((1, 1), a, b, c, d, e),
-                |a, b, c, d, e| by_point::weld_on((2, 3), a, b, c, d, e),
-                |a, b, c, d, e| by_point::weld_on((7, 2), a, b, c, d, e),
-                |a, b, c, d, e| by_point::weld_on((64, 64), a, b, c, d, e),
-            ];
-            for (k, way) in ways.into_iter().enumerate() {
-                assert!(
-                    expand(Some(way)) == first_use,
-                    "split {k}, ccw {ccw}, crease {crease}"
-                );
-            }
-        }
-    }
 
     /// Pass 1 gives the same normals and counts, bit for bit, however many threads share it;
     /// with bad faces (out of range, degenerate, separators below -1) spread over the runs.

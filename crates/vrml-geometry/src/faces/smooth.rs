@@ -208,12 +208,6 @@ impl Smoothing {
             return n_f;
         }
         *work -= around.len();
-        self.compare(around, f, n_f, face_normals)
-    }
-
-    /// The normal of the corner of face `f` (normal `n_f`) at a point whose faces are `around`.
-    #[inline]
-    fn compare(&self, around: &[u32], f: usize, n_f: Vec3, face_normals: &[[f32; 3]]) -> Vec3 {
         let mut sum = Vec3::ZERO;
         for &g in around {
             let n_g = Vec3::from(face_normals[g as usize]);
@@ -223,48 +217,6 @@ impl Smoothing {
             }
         }
         sum.try_normalize().unwrap_or(n_f)
-    }
-
-    /// Point `v`: `Ok(mean)` when all its corners take its mean (the zero vector for a point
-    /// no face uses), `Err(row)` when they compare pairs.
-    #[inline]
-    pub fn point(&self, v: usize) -> Result<[f32; 3], usize> {
-        let PointNormal { mean, row } = self.per_point[v];
-        if row == NONE {
-            Ok(mean)
-        } else {
-            Err(row as usize)
-        }
-    }
-
-    /// The faces around the points of rows `rows`, as one slice, and where each row starts in it.
-    pub fn rows(&self, rows: std::ops::Range<usize>) -> (&[u32], &[u32]) {
-        let offsets = &self.offsets[rows.start..rows.end + 1];
-        let faces = &self.faces[offsets[0] as usize..offsets[rows.end - rows.start] as usize];
-        (faces, offsets)
-    }
-
-    /// How many rows there are.
-    pub fn row_count(&self) -> usize {
-        self.offsets.len() - 1
-    }
-
-    /// The normal of the corner of face `f` at the point of row `r` ([`Smoothing::normal`]
-    /// without the work limit).
-    #[inline]
-    pub fn row_normal(&self, r: usize, f: usize, face_normals: &[[f32; 3]]) -> Vec3 {
-        let around = &self.faces[self.offsets[r] as usize..self.offsets[r + 1] as usize];
-        self.compare(around, f, Vec3::from(face_normals[f]), face_normals)
-    }
-
-    /// The comparisons that every corner of every row makes together (each corner compares
-    /// its row's faces): when they fit in [`Smoothing::work_left`], no corner reaches the
-    /// limit, whatever order the corners are visited in.
-    pub fn total_work(&self) -> usize {
-        self.offsets
-            .windows(2)
-            .map(|w| ((w[1] - w[0]) as usize).pow(2))
-            .fold(0usize, usize::saturating_add)
     }
 }
 
