@@ -234,7 +234,8 @@ impl<'a> Kept<'a> {
     pub fn each(&self, ks: &mut Vec<u32>, mut visit: impl FnMut(usize, &[u32])) {
         let mut ignored = Count::default();
         for_each_face(self.index, &mut ignored, |f, start, end| {
-            if self.face_normals[f] == [0.0; 3] {
+            // A clean mesh kept every face (no need to read its normal).
+            if !self.clean && self.face_normals[f] == [0.0; 3] {
                 return;
             }
             if self.clean {
@@ -255,7 +256,8 @@ impl<'a> Kept<'a> {
         let mut ignored = Count::default();
         let mut ks = Vec::new();
         for_each_face(self.index, &mut ignored, |f, start, end| {
-            if self.face_normals[f] == [0.0; 3] {
+            // A clean mesh kept every face (no need to read its normal).
+            if !self.clean && self.face_normals[f] == [0.0; 3] {
                 return;
             }
             if self.clean {
