@@ -51,9 +51,9 @@
 //! * Threads: a large IndexedFaceSet's face normals, the lists of faces around its points and
 //!   the per-point smoothing decisions are split across the cores (at most 8); the output is
 //!   the same bit for bit on any number of threads. The pass that turns corners into vertices
-//!   and triangles (welding in first-use order) is one thread and now the largest part: a
-//!   2 M-triangle smooth IndexedFaceSet still costs more than its own parsing and resolving
-//!   (README, Geometry).
+//!   and triangles (welding in first-use order) is one thread, about as costly as the face
+//!   lists and the smoothing choice together: a 2 M-triangle smooth IndexedFaceSet still costs
+//!   more than its own parsing and resolving (README, Geometry).
 
 #![forbid(unsafe_code)]
 
