@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tests/x3d_corpus.sh [REPORT.tsv]
+# scripts/x3d-corpus.sh [REPORT.tsv]
 #   The whole-corpus run of tests/x3d_corpus.rs: every valid corpus file converted to .x3d and
 #   .x3dv, loaded in Castle's tovrmlx3d and X_ITE, rendered by view3dscene beside the original.
 #   Release build; a line per file on stderr; the report (default target/x3d-corpus.tsv) has

@@ -8,7 +8,7 @@
 //!   did not also give (an EXTERNPROTO URN it cannot fetch, say).
 //!
 //! `cargo test` runs a fixed sample of 25 files; `X3D_CORPUS=all` runs every valid file
-//! (`tests/x3d_corpus.sh` does, in a release build, and writes a report). The outputs are written
+//! (`scripts/x3d-corpus.sh` does, in a release build, and writes a report). The outputs are written
 //! into a mirror of the corpus folders made of symbolic links, so that relative URLs (textures,
 //! Inlines, EXTERNPROTOs) resolve from the outputs as from the originals, without writing into
 //! the corpus.

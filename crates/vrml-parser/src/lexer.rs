@@ -241,6 +241,21 @@ impl<'s> Lexer<'s> {
         self.bytes.get(skip_trivia(self.bytes, after)) == Some(&b'{')
     }
 
+    /// True when the current word is followed by a field type name (VRML97 or X3D): what
+    /// makes X3D's `inputOutput` a declaration keyword rather than a field name.
+    pub(crate) fn word_then_field_type(&self) -> bool {
+        let after = skip_trivia(self.bytes, self.start + self.word().len());
+        let rest = &self.bytes[after.min(self.bytes.len())..];
+        let end = rest
+            .iter()
+            .position(|b| !b.is_ascii_alphanumeric())
+            .unwrap_or(rest.len());
+        std::str::from_utf8(&rest[..end])
+            .ok()
+            .and_then(crate::FieldType::from_any_name)
+            .is_some()
+    }
+
     /// Consume the next `len` bytes as one token.
     fn take(&mut self, len: usize) -> Token<'s> {
         debug_assert!(self.peeked.is_some());

@@ -30,32 +30,6 @@ pub(crate) const KEYWORDS: [&str; 14] = [
     "field",
 ];
 
-/// Field types X3D adds; accepted in declarations with a warning, since X3D-era tools write them.
-const X3D_TYPES: [&str; 22] = [
-    "SFDouble",
-    "MFDouble",
-    "SFColorRGBA",
-    "MFColorRGBA",
-    "SFVec2d",
-    "MFVec2d",
-    "SFVec3d",
-    "MFVec3d",
-    "SFVec4f",
-    "MFVec4f",
-    "SFVec4d",
-    "MFVec4d",
-    "SFMatrix3f",
-    "MFMatrix3f",
-    "SFMatrix3d",
-    "MFMatrix3d",
-    "SFMatrix4f",
-    "MFMatrix4f",
-    "SFMatrix4d",
-    "MFMatrix4d",
-    "MFBool",
-    "MFImage",
-];
-
 /// X3D classic-encoding statements that X3D-era tools write under a VRML97 header.
 const X3D_STATEMENTS: [&str; 6] = ["PROFILE", "COMPONENT", "UNIT", "META", "IMPORT", "EXPORT"];
 
@@ -366,6 +340,13 @@ impl<'s, 'o> Parser<'s, 'o> {
                     self.declaration(DeclContext::Script)?,
                 )));
             }
+            // X3D's access keywords are not reserved in VRML97: a declaration only when a field
+            // type follows (`inputOnly 3` stays a field of an unknown node).
+            w if AccessKind::from_x3d_keyword(w).is_some() && self.lx.word_then_field_type() => {
+                return Ok(BodyElement::Declaration(Box::new(
+                    self.declaration(DeclContext::Script)?,
+                )));
+            }
             w if is_keyword(w) => return self.expected("a field name or `}`"),
             _ => {}
         }
@@ -475,26 +456,23 @@ impl<'s, 'o> Parser<'s, 'o> {
     /// `access type name [value | IS name]`.
     fn declaration(&mut self, context: DeclContext) -> PResult<Declaration<'s>> {
         let access_token = self.lx.bump();
-        let access =
-            AccessKind::from_keyword(access_token.text).expect("caller checked the keyword");
+        let access = match AccessKind::from_keyword(access_token.text) {
+            Some(access) => access,
+            // X3D's keywords (and types, below) are kept; the resolver reports them (an error
+            // unless X3D content is allowed), so the parser does not warn twice.
+            None => AccessKind::from_x3d_keyword(access_token.text)
+                .expect("caller checked the keyword"),
+        };
         if self.lx.peek() != Kind::Word {
             return self.expected("a field type");
         }
         let type_word = self.lx.word();
-        let field_type = FieldType::from_name(type_word);
-        if field_type.is_none() {
-            if !X3D_TYPES.contains(&type_word) {
-                return Err(ParseError::new(
-                    ErrorKind::UnknownFieldType(type_word.to_string()),
-                    self.lx.next_span(),
-                ));
-            }
-            self.warnings.push(Warning {
-                code: Code::X3d,
-                message: format!("`{type_word}` is an X3D field type, not a VRML97 one"),
-                span: self.lx.next_span(),
-            });
-        }
+        let Some(field_type) = FieldType::from_any_name(type_word) else {
+            return Err(ParseError::new(
+                ErrorKind::UnknownFieldType(type_word.to_string()),
+                self.lx.next_span(),
+            ));
+        };
         let type_token = self.lx.bump();
         self.limit_name(&type_token)?;
         let name = self.name("a member name")?;
@@ -531,7 +509,11 @@ impl<'s, 'o> Parser<'s, 'o> {
                     decls.shrink_to_fit();
                     return Ok((open, decls, self.lx.bump()));
                 }
-                Kind::Word if AccessKind::from_keyword(self.lx.word()).is_some() => {
+                Kind::Word
+                    if AccessKind::from_keyword(self.lx.word())
+                        .or(AccessKind::from_x3d_keyword(self.lx.word()))
+                        .is_some() =>
+                {
                     decls.push(self.declaration(context)?);
                 }
                 Kind::Eof | Kind::LBrace => {

@@ -215,15 +215,16 @@ impl BodyElement<'_> {
 /// An interface declaration: in a PROTO or EXTERNPROTO interface, or in a Script body.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Declaration<'s> {
-    /// The access keyword (`field`, `exposedField`, `eventIn`, `eventOut`).
+    /// The access keyword (`field`, `exposedField`, `eventIn`, `eventOut`, or X3D's
+    /// `initializeOnly`, `inputOutput`, `inputOnly`, `outputOnly`).
     pub access_token: Token<'s>,
     /// The access kind it names.
     pub access: AccessKind,
     /// The field type token.
     pub type_token: Token<'s>,
-    /// The field type it names; `None` for a type VRML97 does not have (an X3D type such as
-    /// `SFDouble`), which the parser keeps with a warning.
-    pub field_type: Option<FieldType>,
+    /// The field type it names; an X3D type (`SFDouble`, [`FieldType::is_x3d`]) comes with a
+    /// parser warning, and the resolver reads it only with `allow_x3d`.
+    pub field_type: FieldType,
     /// The member name.
     pub name: Token<'s>,
     /// The initial value or IS connection, if written.

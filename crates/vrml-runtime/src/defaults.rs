@@ -91,8 +91,24 @@ pub(crate) fn initial(ty: FieldType) -> &'static FieldValue {
         V::MFVec2f(Vec::new()),
         V::MFVec3f(Vec::new()),
     ];
+    // X3D types (`allow_x3d`): zeros, the identity for matrices (19775-1 5.3), empty lists.
+    static X3D_INITIAL: std::sync::LazyLock<Vec<FieldValue>> = std::sync::LazyLock::new(|| {
+        FieldType::X3D
+            .into_iter()
+            .map(|ty| {
+                let n = if ty.is_mf() { 0 } else { ty.x3d_arity() };
+                let side = (n as f64).sqrt() as usize;
+                let identity = matches!(n, 9 | 16);
+                let numbers = (0..n)
+                    .map(|i| if identity && i % (side + 1) == 0 { 1.0 } else { 0.0 })
+                    .collect();
+                FieldValue::X3d(crate::value::X3dValue { ty, numbers })
+            })
+            .collect()
+    });
     INITIAL
         .iter()
+        .chain(X3D_INITIAL.iter())
         .find(|v| v.field_type() == ty)
         .expect("one initial value per type")
 }

@@ -104,7 +104,7 @@ pub use scene::{
 };
 pub use splice::{Spliced, splice};
 pub use suggest::did_you_mean;
-pub use value::{FieldValue, Image};
+pub use value::{FieldValue, Image, X3dValue};
 pub use write::{WriteOptions, write, write_to};
 
 /// Switches and limits of [`resolve`]. Every limit has a default that real files never reach.

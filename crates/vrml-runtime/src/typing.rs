@@ -29,6 +29,8 @@
 
 use vrml_parser::{FieldType, NodeStatement, Span, Token, Value};
 
+mod x3d;
+
 use crate::value::{FieldValue, Image};
 
 /// A typed value with the lenient readings it took: one `(message, span)` per warning.
@@ -100,6 +102,8 @@ pub(crate) fn type_value(ty: FieldType, value: &Value<'_>) -> Result<Typed, Type
                 value.first().span(),
             ));
         }
+        // The types X3D adds (read only with `allow_x3d`, which the resolver checks).
+        _ => x3d::type_x3d(ty, value, &mut warnings)?,
     };
     Ok(Typed { value, warnings })
 }
@@ -779,6 +783,7 @@ fn expected(ty: FieldType) -> &'static str {
         T::MFTime => "MFTime (numbers)",
         T::MFVec2f => "MFVec2f (a multiple of 2 numbers)",
         T::MFVec3f => "MFVec3f (a multiple of 3 numbers)",
+        _ => x3d::expected(ty),
     }
 }
 

@@ -18,7 +18,77 @@ pub struct Image {
     pub pixels: Vec<u32>,
 }
 
-/// A typed value of one of the 20 field types.
+/// A value of one of the types X3D adds (ISO/IEC 19775-1 5.3), read only with
+/// `Options::allow_x3d`: its numbers in order, as `f64` (which holds every X3D single and
+/// double exactly as read, so an SFDouble prints back as written). MFBool holds 1 and 0;
+/// MFImage each image's width, height, components and pixels.
+#[derive(Clone, Debug, PartialEq)]
+pub struct X3dValue {
+    /// The X3D type ([`FieldType::is_x3d`]).
+    pub ty: FieldType,
+    /// Its numbers; a multiple of [`FieldType::x3d_arity`] (exactly that for an SF type).
+    pub numbers: Vec<f64>,
+}
+
+impl X3dValue {
+    /// The value in the classic encoding (ISO/IEC 19776-2 5, the same as VRML97's syntax): an
+    /// SF value's numbers, an MF value in brackets with a comma after each element.
+    pub fn classic(&self) -> String {
+        let mut out = String::new();
+        let number = |out: &mut String, v: f64| {
+            if self.ty == FieldType::MFBool {
+                out.push_str(if v != 0.0 { "TRUE" } else { "FALSE" });
+            } else {
+                vrml_parser::write::push_f64(out, v);
+            }
+        };
+        if !self.ty.is_mf() {
+            for (i, v) in self.numbers.iter().enumerate() {
+                if i > 0 {
+                    out.push(' ');
+                }
+                number(&mut out, *v);
+            }
+            return out;
+        }
+        out.push('[');
+        for (i, element) in self.elements().enumerate() {
+            out.push_str(if i > 0 { ", " } else { " " });
+            for (k, v) in element.iter().enumerate() {
+                if k > 0 {
+                    out.push(' ');
+                }
+                number(&mut out, *v);
+            }
+        }
+        out.push_str(if self.numbers.is_empty() { "]" } else { " ]" });
+        out
+    }
+
+    /// The elements of an MF value (the whole value for an SF one): tuples of
+    /// [`FieldType::x3d_arity`] numbers, or whole images for MFImage.
+    pub fn elements(&self) -> impl Iterator<Item = &[f64]> {
+        let mut rest = self.numbers.as_slice();
+        let arity = self.ty.x3d_arity();
+        std::iter::from_fn(move || {
+            if rest.is_empty() {
+                return None;
+            }
+            let n = match arity {
+                0 => match rest {
+                    [w, h, _, ..] => (3 + (*w as usize) * (*h as usize)).min(rest.len()),
+                    _ => rest.len(),
+                },
+                n => n.min(rest.len()),
+            };
+            let (element, tail) = rest.split_at(n);
+            rest = tail;
+            Some(element)
+        })
+    }
+}
+
+/// A typed value of one of the 20 field types, or of an X3D type ([`X3dValue`]).
 #[allow(missing_docs)]
 #[derive(Clone, Debug, PartialEq)]
 pub enum FieldValue {
@@ -43,6 +113,8 @@ pub enum FieldValue {
     MFTime(Vec<f64>),
     MFVec2f(Vec<[f32; 2]>),
     MFVec3f(Vec<[f32; 3]>),
+    /// A value of an X3D type (`allow_x3d`).
+    X3d(X3dValue),
 }
 
 impl FieldValue {
@@ -69,6 +141,7 @@ impl FieldValue {
             FieldValue::MFTime(_) => FieldType::MFTime,
             FieldValue::MFVec2f(_) => FieldType::MFVec2f,
             FieldValue::MFVec3f(_) => FieldType::MFVec3f,
+            FieldValue::X3d(v) => v.ty,
         }
     }
 
@@ -268,6 +341,7 @@ impl FieldValue {
             FieldValue::MFRotation(v) => v.iter().all(|t| all(t)),
             FieldValue::MFTime(v) => v.iter().all(|x| x.is_finite()),
             FieldValue::MFVec2f(v) => v.iter().all(|t| all(t)),
+            FieldValue::X3d(v) => v.numbers.iter().all(|x| x.is_finite()),
             FieldValue::SFBool(_)
             | FieldValue::SFImage(_)
             | FieldValue::SFInt32(_)

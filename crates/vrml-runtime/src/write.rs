@@ -807,6 +807,7 @@ fn push_value(out: &mut String, name: &str, value: &FieldValue, col: usize, leve
             |o, t| push_floats(o, t),
             |_| false,
         ),
+        FieldValue::X3d(v) => out.push_str(&v.classic()),
         // Node values are the printer's business (they are tasks, not text).
         FieldValue::SFNode(_) | FieldValue::MFNode(_) => out.push_str("NULL"),
     }

@@ -225,6 +225,13 @@ impl Classic<'_> {
     fn value(&mut self, value: &Value<'_>, level: Level) -> io::Result<()> {
         match value {
             Value::Bool(b) => self.buf.push_str(if *b { "TRUE" } else { "FALSE" }),
+            Value::Bools(bools) => {
+                self.buf.push('[');
+                for b in bools {
+                    self.buf.push_str(if *b { " TRUE" } else { " FALSE" });
+                }
+                self.buf.push_str(" ]");
+            }
             Value::Numbers { text, mf: false } => self.buf.push_str(text),
             Value::Numbers { text, mf: true } => self.numbers(text, level),
             Value::String(s) => quote(&mut self.buf, s),

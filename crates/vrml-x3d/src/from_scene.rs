@@ -400,6 +400,13 @@ impl<'a> Flatten<'a> {
             FieldValue::MFNode(ids) => {
                 Value::Nodes(ids.iter().map(|&id| self.node_ref(id)).collect())
             }
+            FieldValue::X3d(v) if v.ty == vrml_parser::FieldType::MFBool => {
+                Value::Bools(v.numbers.iter().map(|&x| x != 0.0).collect())
+            }
+            FieldValue::X3d(v) => Value::Numbers {
+                text: Cow::Owned(join(&v.numbers, v.ty.x3d_arity().max(1), v.ty.is_mf(), push_f64)),
+                mf: v.ty.is_mf(),
+            },
         }
     }
 }

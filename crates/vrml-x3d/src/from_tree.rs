@@ -299,7 +299,7 @@ impl<'s> Convert<'s> {
                 // is in the scope of its node.
                 let outer = interface.then(|| std::mem::take(&mut self.frame().defs));
                 let mut inner = Vec::new();
-                let value = self.value(decl.field_type, value, &mut inner);
+                let value = self.value(Some(decl.field_type), value, &mut inner);
                 if let Some(defs) = outer {
                     self.frame().defs = defs;
                 }
@@ -400,7 +400,7 @@ impl<'s> Convert<'s> {
             .body
             .iter()
             .filter_map(|e| match e {
-                syntax::BodyElement::Declaration(d) => Some((d.name.text, d.field_type)),
+                syntax::BodyElement::Declaration(d) => Some((d.name.text, Some(d.field_type))),
                 _ => None,
             })
             .collect();
@@ -558,6 +558,19 @@ impl<'s> Convert<'s> {
                 Some(Value::Node(Some(self.node_statement(statement, comments))))
             }
             (FieldType::MFNode, V::Null(_)) => Some(Value::Nodes(Vec::new())),
+            (FieldType::MFBool, V::Bool(t)) => Some(Value::Bools(vec![t.text == "TRUE"])),
+            (FieldType::MFBool, V::List(list)) => {
+                let bools: Option<Vec<bool>> = list
+                    .items
+                    .iter()
+                    .map(|item| match item {
+                        V::Bool(t) => Some(t.text == "TRUE"),
+                        _ => None,
+                    })
+                    .collect();
+                self.list_comments(list, comments);
+                bools.map(Value::Bools)
+            }
             (FieldType::MFNode, V::Node(statement)) => {
                 Some(Value::Nodes(vec![self.node_statement(statement, comments)]))
             }
@@ -709,7 +722,7 @@ impl<'s> Convert<'s> {
 fn member<'s>(decl: &syntax::Declaration<'s>) -> Member<'s> {
     Member {
         access: decl.access,
-        ty: decl.field_type,
+        ty: Some(decl.field_type),
         name: decl.name.text,
         script_url: false,
     }
@@ -750,6 +763,7 @@ fn is_numeric(ty: FieldType) -> bool {
     !matches!(
         ty,
         FieldType::SFBool
+            | FieldType::MFBool
             | FieldType::SFString
             | FieldType::MFString
             | FieldType::SFNode
@@ -763,6 +777,8 @@ fn arity(ty: FieldType) -> usize {
         FieldType::SFVec2f | FieldType::MFVec2f => 2,
         FieldType::SFColor | FieldType::MFColor | FieldType::SFVec3f | FieldType::MFVec3f => 3,
         FieldType::SFRotation | FieldType::MFRotation => 4,
+        // X3D types (`allow_x3d`); an MFImage's elements vary, so no commas inside it.
+        ty if ty.is_x3d() => ty.x3d_arity().max(1),
         _ => 1,
     }
 }

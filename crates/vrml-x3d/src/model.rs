@@ -123,6 +123,8 @@ pub struct Field<'a> {
 pub enum Value<'a> {
     /// SFBool.
     Bool(bool),
+    /// MFBool (an X3D type, read with `allow_x3d`).
+    Bools(Vec<bool>),
     /// Any numeric type: the numbers as written (or shortest round-trip text when computed),
     /// separated by single spaces, `, ` between the elements of an MF value of tuples.
     Numbers {

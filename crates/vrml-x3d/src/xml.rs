@@ -469,6 +469,13 @@ fn attribute<'m>(value: &'m Value<'_>) -> Option<Cow<'m, str>> {
     Some(match value {
         Value::Bool(true) => Cow::Borrowed("true"),
         Value::Bool(false) => Cow::Borrowed("false"),
+        Value::Bools(bools) => Cow::Owned(
+            bools
+                .iter()
+                .map(|b| if *b { "true" } else { "false" })
+                .collect::<Vec<_>>()
+                .join(" "),
+        ),
         Value::Numbers { text, .. } => Cow::Borrowed(&**text),
         Value::String(s) => Cow::Borrowed(&**s),
         Value::Strings(strings) => Cow::Owned(mfstring(strings)),

@@ -346,7 +346,7 @@ impl<'d, 's> Edits<'d, 's> {
             Place::Field(element) => self.removal(element.span()),
             Place::Declaration(d) => {
                 let empty = match d.field_type {
-                    Some(FieldType::MFNode) => "[]",
+                    FieldType::MFNode => "[]",
                     _ => "NULL",
                 };
                 self.separated(span, empty)

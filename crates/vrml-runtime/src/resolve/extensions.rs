@@ -28,6 +28,10 @@ const EXTENSIONS: &[(&str, &str)] = &[
     ("IndexedFaceSet", "attrib"),
     ("IndexedFaceSet", "fogCoord"),
     ("Shape", "shading"),
+    ("TouchSensor", "description"),
+    ("PlaneSensor", "description"),
+    ("CylinderSensor", "description"),
+    ("SphereSensor", "description"),
     // Castle Game Engine's VRML 2.0 extensions.
     ("Fog", "volumetric"),
     ("Fog", "volumetricDirection"),

@@ -49,13 +49,8 @@ impl<'a> Resolver<'a, '_> {
     ) {
         let mut interface = Vec::new();
         for d in &e.interface {
-            match d.field_type {
-                Some(ty) => interface.push((d.access, ty, d.name.text)),
-                None => self.error(
-                    Code::X3d,
-                    scope.at(d.type_token.span()),
-                    format!("`{}` is not a VRML97 field type", d.type_token.text),
-                ),
+            if self.x3d_declaration(d, scope) {
+                interface.push((d.access, d.field_type, d.name.text));
             }
         }
         let urls = urls(&e.urls);

@@ -25,6 +25,7 @@ mod node;
 mod proto;
 mod route;
 mod template;
+mod x3d;
 
 use crate::error::{Diagnostic, ResolveError, Source};
 use crate::native::wiring::NativeKind;

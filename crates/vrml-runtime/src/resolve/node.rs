@@ -133,50 +133,22 @@ impl<'a> Resolver<'a, '_> {
         d: &'a syntax::Declaration<'a>,
         scope: &mut Scope<'a, '_>,
     ) {
-        // X3D content: an X3D field type, or an exposedField (X3D's inputOutput) in a Script.
-        let x3d = match (d.field_type, d.access) {
-            (None, _) => Some((
-                Code::X3d,
-                d.type_token.span(),
-                format!("`{}` is not a VRML97 field type", d.type_token.text),
-            )),
-            (Some(_), AccessKind::ExposedField) => Some((
-                Code::Declaration,
-                d.access_token.span(),
-                "a Script node cannot declare an exposedField (6.40)".to_string(),
-            )),
-            _ => None,
-        };
-        if let Some((code, span, what)) = x3d {
-            if self.options.allow_x3d {
-                self.warn(
-                    code,
-                    scope.at(span),
-                    format!("{what}: X3D content, kept (--allow-x3d)"),
-                );
-                // An exposedField of a VRML97 type is a member like the others (X3D's
-                // inputOutput: routed, typed); a value of an X3D type stays as written.
-                if d.field_type.is_none() {
-                    let text = d.to_string().trim_start().to_string();
-                    self.scene.nodes[id.index()]
-                        .extensions
-                        .push(crate::scene::Kept::Text(text));
-                    return;
-                }
-            } else {
-                let hint = match d.field_type {
-                    None => "; a Script field cannot have it",
-                    Some(_) => ": declare a field, an eventIn or an eventOut",
-                };
-                self.error(
-                    code,
-                    scope.at(span),
-                    format!("{what}{hint} (X3D content: --allow-x3d reads it with a warning)"),
-                );
-                return;
-            }
+        // X3D content: an X3D field type or keyword, or an exposedField (X3D's inputOutput)
+        // in a Script, which 6.40 forbids; with the switch, an X3D-typed member is a member
+        // like the others (routed, typed), and an exposedField one too.
+        if !self.x3d_declaration(d, scope) {
+            return;
         }
-        let Some(ty) = d.field_type else { return };
+        if d.access == AccessKind::ExposedField
+            && !self.x3d(
+                Code::Declaration,
+                scope.at(d.access_token.span()),
+                "a Script node cannot declare an exposedField (6.40)",
+            )
+        {
+            return;
+        }
+        let ty = d.field_type;
         let name = d.name.text;
         if let Some(earlier) = self.member(id, name, super::fields::Dir::Any) {
             // The same declaration twice is redundant (FreeWRL's tests do it); another type or

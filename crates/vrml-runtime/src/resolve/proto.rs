@@ -175,14 +175,10 @@ impl<'a> Resolver<'a, '_> {
         let name = p.name.text;
         let mut interface: Vec<IfaceMember<'a>> = Vec::with_capacity(p.interface.len());
         for d in &p.interface {
-            let Some(ty) = d.field_type else {
-                self.error(
-                    Code::X3d,
-                    scope.at(d.type_token.span()),
-                    format!("`{}` is not a VRML97 field type", d.type_token.text),
-                );
+            if !self.x3d_declaration(d, scope) {
                 continue;
-            };
+            }
+            let ty = d.field_type;
             let member = d.name.text;
             // 4.7: member names are unique, and exposedField zzz is also set_zzz and
             // zzz_changed. X3D-era tools write `eventIn T set_zzz` next to `exposedField T zzz`
