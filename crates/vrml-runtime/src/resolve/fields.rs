@@ -94,6 +94,18 @@ impl<'a> Resolver<'a, '_> {
                 let kept = self.kept(name, value, scope);
                 self.scene.nodes[id.index()].extensions.push(kept);
             }
+            // X3D-era files give an instance fields that the PROTO its URL names has and the
+            // EXTERNPROTO does not declare (4.9 forbids it; Castle reads them).
+            None if matches!(self.scene.nodes[id.index()].kind, NodeKind::ExternProto(_)) => {
+                let what = format!(
+                    "EXTERNPROTO `{type_name}` does not declare a field `{}` (4.9)",
+                    name.text
+                );
+                if self.x3d(Code::UnknownField, scope.at(name.span()), &what) {
+                    let kept = self.kept(name, value, scope);
+                    self.scene.nodes[id.index()].extensions.push(kept);
+                }
+            }
             None => {
                 let names = self.member_names(id, Dir::Value);
                 let hint =
@@ -161,10 +173,16 @@ impl<'a> Resolver<'a, '_> {
                 }
                 other => {
                     let found = describe(other);
+                    let hint = match other {
+                        Value::Null(_) if ty == FieldType::MFNode => {
+                            " (X3D content: --allow-x3d reads it with a warning)"
+                        }
+                        _ => "",
+                    };
                     r.error(
                         Code::BadValue,
                         scope.at(other.first().span()),
-                        format!("expected {ty} (a node), found {found}"),
+                        format!("expected {ty} (a node), found {found}{hint}"),
                     );
                     Err(())
                 }
@@ -181,6 +199,15 @@ impl<'a> Resolver<'a, '_> {
             (FieldType::MFNode, Value::List(list)) => {
                 let mut ids = Vec::with_capacity(list.items.len());
                 for item in &list.items {
+                    // X3D-era writers (Titania) put NULL in MFNode lists; a list of nodes holds
+                    // nodes only (5.7), so with the switch the NULL is left out.
+                    if let Value::Null(t) = item {
+                        let what = "NULL in an MFNode list, which holds nodes only (5.7); it is left out";
+                        if self.options.allow_x3d {
+                            self.x3d(Code::BadValue, scope.at(t.span()), what);
+                            continue;
+                        }
+                    }
                     if let Ok(Some(id)) = one(self, item, scope) {
                         ids.push(id);
                     }
