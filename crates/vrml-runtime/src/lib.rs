@@ -100,7 +100,7 @@ pub use native::wiring::NativeKind;
 pub use resolve::resolve;
 pub use scene::{
     Declaration, Edge, ExternProtoDecl, Field, Kept, Location, Name, Node, NodeId, NodeKind, Route,
-    Scene, SourceId, Visit, Walk, local_matrix,
+    RouteEnd, Scene, SourceId, Visit, Walk, X3dStatement, local_matrix,
 };
 pub use splice::{Spliced, splice};
 pub use suggest::did_you_mean;

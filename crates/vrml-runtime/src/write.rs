@@ -153,6 +153,12 @@ pub fn write_to(
         out.push_str(&route.to_field);
         out.push('\n');
     }
+    for statement in &scene.x3d {
+        if let Some(line) = statement.classic(|id| plan.name(id)) {
+            out.push_str(&line);
+            out.push('\n');
+        }
+    }
     sink.write_all(out.as_bytes())
 }
 
@@ -303,6 +309,12 @@ impl<'a> Plan<'a> {
                     choice.push(end);
                     walk(&mut plan, end, &mut refs, &mut order);
                 }
+            }
+        }
+        // The nodes kept X3D statements name (allow_x3d) need their names, as routed ones do.
+        for id in scene.x3d.iter().flat_map(|x| x.nodes()) {
+            if valid(id) {
+                routed[id.index()] = true;
             }
         }
         let uses = first_uses(&order[hidden_from..], &mut declared);

@@ -7,7 +7,7 @@
 use crate::Options;
 use crate::model::{
     Access, Declaration, ExternProto, Field, Init, Item, Node, NodeKind, NodeRef, Route, Statement,
-    Value, X3d,
+    Value, X3d, X3dStatement,
 };
 use crate::names;
 use crate::profile::Needs;
@@ -90,6 +90,49 @@ pub(crate) fn flatten<'a>(scene: &'a Scene, options: &Options) -> X3d<'a> {
             to_field: Cow::Borrowed(field(route.to, &route.to_field)),
         }));
     }
+    // Kept X3D statements (`allow_x3d`): IMPORT, EXPORT and ROUTEs to IMPORTed nodes.
+    for statement in scene.x3d_statements() {
+        let name = |id: NodeId| flat.name(id);
+        let converted = match statement {
+            vrml_runtime::X3dStatement::Import { inline, exported, name: local } => {
+                name(*inline).map(|inline| {
+                    let mut words = vec![inline, Cow::Borrowed("."), Cow::Borrowed(exported.as_str())];
+                    if local != exported {
+                        words.extend([Cow::Borrowed("AS"), Cow::Borrowed(local.as_str())]);
+                    }
+                    Statement::X3d(X3dStatement { keyword: Cow::Borrowed("IMPORT"), words })
+                })
+            }
+            vrml_runtime::X3dStatement::Export { node, name: as_name } => name(*node).map(|local| {
+                let mut words = vec![local];
+                if let Some(as_name) = as_name {
+                    words.extend([Cow::Borrowed("AS"), Cow::Borrowed(as_name.as_str())]);
+                }
+                Statement::X3d(X3dStatement { keyword: Cow::Borrowed("EXPORT"), words })
+            }),
+            vrml_runtime::X3dStatement::Route { from, to } => {
+                let end = |end: &'a vrml_runtime::RouteEnd| match end {
+                    vrml_runtime::RouteEnd::Node(id, event) => {
+                        let field = match scene.node(*id).interface() {
+                            Some(iface) => names::field(iface.name, event),
+                            None => event.as_str(),
+                        };
+                        name(*id).map(|n| (n, Cow::Borrowed(field)))
+                    }
+                    vrml_runtime::RouteEnd::Imported(node, event) => {
+                        Some((Cow::Borrowed(node.as_str()), Cow::Borrowed(event.as_str())))
+                    }
+                };
+                match (end(from), end(to)) {
+                    (Some((from_node, from_field)), Some((to_node, to_field))) => {
+                        Some(Statement::Route(Route { from_node, from_field, to_node, to_field }))
+                    }
+                    _ => None,
+                }
+            }
+        };
+        statements.extend(converted);
+    }
     let (profile, components) = flat.needs.choose();
     X3d {
         profile,
@@ -139,6 +182,10 @@ impl<'a> Flatten<'a> {
             }
         }
         let mut routed = vec![false; n];
+        // The nodes kept X3D statements name (IMPORT, EXPORT: `allow_x3d`) too.
+        for id in scene.x3d_statements().iter().flat_map(|x| x.nodes()) {
+            routed[id.index()] = true;
+        }
         for route in scene.routes() {
             routed[route.from.index()] = true;
             routed[route.to.index()] = true;

@@ -65,6 +65,7 @@ pub fn resolve(document: &Document<'_>, options: &Options<'_>) -> Result<Resolve
         made: 0,
         node_budget_reported: false,
         def_sites: defs::DefSites::default(),
+        imported: Vec::new(),
     };
     let mut scope = Scope::file(SourceId(0), Rc::from(options.location), 0);
     let roots = r.statements(&document.statements, &mut scope, true);
@@ -267,6 +268,8 @@ pub(crate) struct Resolver<'a, 'o> {
     pub node_budget_reported: bool,
     /// Where each DEF name was given, for errors about names not in scope.
     pub def_sites: defs::DefSites<'a>,
+    /// The names X3D IMPORT statements have made so far (ROUTEs may name them).
+    pub imported: Vec<&'a str>,
 }
 
 impl<'a> Resolver<'a, '_> {
@@ -346,10 +349,7 @@ impl<'a> Resolver<'a, '_> {
                 Statement::Proto(p) => self.define_proto(p, scope),
                 Statement::ExternProto(e) => self.define_externproto(e, scope),
                 Statement::Route(r) => self.route(r, scope),
-                Statement::X3d(x) => self.warn(Code::X3d,
-                    scope.at(x.keyword.span()),
-                    format!("X3D statement `{}` has no meaning in VRML97; it is left out of the resolved scene", x.keyword.text),
-                ),
+                Statement::X3d(x) => self.x3d_statement(x, scope),
             }
         }
         roots

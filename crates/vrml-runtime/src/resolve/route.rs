@@ -9,9 +9,9 @@ use vrml_parser::Code;
 use vrml_parser::{self as syntax, AccessKind, FieldType, Token};
 
 /// One end of a route, before rewiring.
-struct End {
+pub(super) struct End {
     /// The body members it reaches (one for a plain node; any number through an instance).
-    targets: Vec<(NodeId, Name)>,
+    pub(super) targets: Vec<(NodeId, Name)>,
     /// Its type; `None` for unknown node types, which cannot be checked.
     ty: Option<FieldType>,
 }
@@ -19,6 +19,9 @@ struct End {
 impl<'a> Resolver<'a, '_> {
     /// `ROUTE a.out TO b.in`, in the scope it is written in (names defined before it).
     pub fn route(&mut self, r: &'a syntax::Route<'a>, scope: &mut Scope<'a, '_>) {
+        if self.imported_route(r, scope) {
+            return;
+        }
         let from = self.end(&r.from_node, &r.from_field, Dir::Out, scope);
         let to = self.end(&r.to_node, &r.to_field, Dir::In, scope);
         let (Some(from), Some(to)) = (from, to) else {
@@ -65,7 +68,7 @@ impl<'a> Resolver<'a, '_> {
     }
 
     /// Resolve one end: the node name, then the event in the direction `dir`.
-    fn end(
+    pub(super) fn end(
         &mut self,
         node: &Token<'a>,
         field: &Token<'a>,

@@ -10,9 +10,11 @@
 mod edit;
 mod members;
 mod walk;
+mod x3d;
 
 pub(crate) use members::{Dir, MemberRef, find};
 pub use walk::{Edge, Visit, Walk, local_matrix};
+pub use x3d::{RouteEnd, X3dStatement};
 
 use crate::nodes::NodeInterface;
 use crate::value::FieldValue;
@@ -74,6 +76,8 @@ pub struct Scene {
     pub(crate) defs: HashMap<String, NodeId>,
     /// The Groups that stand where Inline nodes were (see [`Scene::inlined`]).
     pub(crate) inlined: Vec<NodeId>,
+    /// X3D statements kept with `allow_x3d` (see [`Scene::x3d_statements`]).
+    pub(crate) x3d: Vec<X3dStatement>,
 }
 
 /// One node of the scene, read through its methods.
