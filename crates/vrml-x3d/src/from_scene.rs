@@ -113,9 +113,13 @@ pub(crate) fn flatten<'a>(scene: &'a Scene, options: &Options) -> X3d<'a> {
             vrml_runtime::X3dStatement::Route { from, to } => {
                 let end = |end: &'a vrml_runtime::RouteEnd| match end {
                     vrml_runtime::RouteEnd::Node(id, event) => {
+                        // A kept route from `LOD.level_changed` means X3D's SFInt32 event
+                        // (the resolver keeps only that one), which keeps its name.
                         let field = match scene.node(*id).interface() {
-                            Some(iface) => names::field(iface.name, event),
-                            None => event.as_str(),
+                            Some(iface) if !(iface.name == "LOD" && event == "level_changed") => {
+                                names::field(iface.name, event)
+                            }
+                            _ => event.as_str(),
                         };
                         name(*id).map(|n| (n, Cow::Borrowed(field)))
                     }

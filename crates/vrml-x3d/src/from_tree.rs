@@ -82,6 +82,9 @@ struct Member<'s> {
 struct Def<'s> {
     type_name: &'s str,
     kind: NodeKind,
+    /// The SFInt32 eventIns (and exposedFields) its body declares (a Script's): a ROUTE from
+    /// `LOD.level_changed` to one of them means X3D's SFInt32 event, whose name stays.
+    int_inputs: Vec<&'s str>,
 }
 
 /// One scope: the file, or one prototype body (4.6.2, 4.8.4).
@@ -220,9 +223,22 @@ impl<'s> Convert<'s> {
                 _ => field,
             }
         };
+        // X3D's SFInt32 `LOD.level_changed` (what the resolver reads with `allow_x3d`) keeps its
+        // name; VRML97's MFNode one becomes `children_changed`.
+        let defs = self.frames.last().map(|f| &f.defs);
+        let x3d_level = route.from_field.text == "level_changed"
+            && defs.and_then(|d| d.get(route.from_node.text)).is_some_and(|d| d.type_name == "LOD")
+            && defs
+                .and_then(|d| d.get(route.to_node.text))
+                .is_some_and(|d| d.int_inputs.contains(&route.to_field.text));
+        let from_field = if x3d_level {
+            route.from_field.text
+        } else {
+            rename(self, route.from_node.text, route.from_field.text)
+        };
         Route {
             from_node: Cow::Borrowed(route.from_node.text),
-            from_field: Cow::Borrowed(rename(self, route.from_node.text, route.from_field.text)),
+            from_field: Cow::Borrowed(from_field),
             to_node: Cow::Borrowed(route.to_node.text),
             to_field: Cow::Borrowed(rename(self, route.to_node.text, route.to_field.text)),
         }
@@ -337,6 +353,7 @@ impl<'s> Convert<'s> {
                     Def {
                         type_name: "Group",
                         kind: NodeKind::Builtin,
+                        int_inputs: Vec::new(),
                     }
                 });
                 NodeRef::Use {
@@ -350,11 +367,25 @@ impl<'s> Convert<'s> {
                 self.comments_into(name.pre, comments, |c| c);
                 // 4.6.2: the name is in scope inside its own node already.
                 let kind = self.kind(node.type_name());
+                let int_inputs = node
+                    .body
+                    .iter()
+                    .filter_map(|e| match e {
+                        syntax::BodyElement::Declaration(d)
+                            if d.field_type == FieldType::SFInt32
+                                && matches!(d.access, AccessKind::EventIn | AccessKind::ExposedField) =>
+                        {
+                            Some(d.name.text)
+                        }
+                        _ => None,
+                    })
+                    .collect();
                 self.frame().defs.insert(
                     name.text,
                     Def {
                         type_name: node.type_name(),
                         kind,
+                        int_inputs,
                     },
                 );
                 let node = stacker::maybe_grow(64 * 1024, 1024 * 1024, || {

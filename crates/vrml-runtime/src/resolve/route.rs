@@ -30,6 +30,9 @@ impl<'a> Resolver<'a, '_> {
         if let (Some(a), Some(b)) = (from.ty, to.ty)
             && a != b
         {
+            if self.x3d_lod_level(r, &from, &to, b, scope) {
+                return;
+            }
             let labels = vec![(
                 scope.at(r.from_field.span()),
                 format!("the eventOut is {a}"),

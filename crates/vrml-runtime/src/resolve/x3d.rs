@@ -135,4 +135,41 @@ impl<'a> Resolver<'a, '_> {
         }
         true
     }
+
+    /// `ROUTE lod.level_changed TO x.set_level` to an SFInt32: X3D's LOD reports the level it
+    /// shows as `level_changed` (19775-1 23.4.3), where VRML97's `level_changed` is the MFNode
+    /// event of `level`. `true` when it is that case and X3D content is allowed: the route is
+    /// kept as written, with X3D's meaning, as an X3D statement. Without the switch the type
+    /// error stands, with a hint.
+    pub(super) fn x3d_lod_level(
+        &mut self,
+        r: &'a Route<'a>,
+        from: &super::route::End,
+        to: &super::route::End,
+        to_type: vrml_parser::FieldType,
+        scope: &mut Scope<'a, '_>,
+    ) -> bool {
+        let lod = match from.targets[..] {
+            [(id, ref event)] if &**event == "level_changed" => {
+                self.scene.nodes[id.index()].type_name == "LOD"
+            }
+            _ => false,
+        };
+        if !lod || to_type != vrml_parser::FieldType::SFInt32 || to.targets.len() != 1 {
+            return false;
+        }
+        let what = "ROUTE from X3D's SFInt32 `LOD.level_changed` (19775-1 23.4.3; VRML97's is the MFNode event of `level`)";
+        if !self.x3d(Code::RouteType, scope.at(r.from_field.span()), what) {
+            return true;
+        }
+        if self.in_scene(scope) {
+            let (a, ea) = from.targets[0].clone();
+            let (b, eb) = to.targets[0].clone();
+            self.scene.x3d.push(X3dStatement::Route {
+                from: RouteEnd::Node(a, ea.to_string()),
+                to: RouteEnd::Node(b, eb.to_string()),
+            });
+        }
+        true
+    }
 }
