@@ -224,6 +224,31 @@ pub fn resolve(
     String,
     Result<vrml_runtime::Resolved, vrml_runtime::ResolveError>,
 )> {
+    resolve_options(root, path, strict, false)
+}
+
+/// [`resolve`] with `allow_x3d` as given (not strict).
+#[allow(dead_code)]
+pub fn resolve_with(
+    root: &Path,
+    path: &str,
+    allow_x3d: bool,
+) -> Option<(
+    String,
+    Result<vrml_runtime::Resolved, vrml_runtime::ResolveError>,
+)> {
+    resolve_options(root, path, false, allow_x3d)
+}
+
+fn resolve_options(
+    root: &Path,
+    path: &str,
+    strict: bool,
+    allow_x3d: bool,
+) -> Option<(
+    String,
+    Result<vrml_runtime::Resolved, vrml_runtime::ResolveError>,
+)> {
     let raw = std::fs::read(root.join(path)).ok()?;
     let text = vrml_parser::decode(&raw, &vrml_parser::Options::default())
         .ok()?
@@ -234,6 +259,7 @@ pub fn resolve(
     let location = root.join(path).to_string_lossy().into_owned();
     let options = vrml_runtime::Options {
         strict,
+        allow_x3d,
         loader: Some(&loader),
         location: &location,
         ..vrml_runtime::Options::default()

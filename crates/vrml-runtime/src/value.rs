@@ -53,7 +53,10 @@ impl X3dValue {
         }
         out.push('[');
         for (i, element) in self.elements().enumerate() {
-            out.push_str(if i > 0 { ", " } else { " " });
+            // Commas between tuples and images, as VRML97's printer has them; none between
+            // the single numbers of MFDouble or the TRUE and FALSE of MFBool.
+            let comma = i > 0 && self.ty.x3d_arity() != 1;
+            out.push_str(if comma { ", " } else { " " });
             for (k, v) in element.iter().enumerate() {
                 if k > 0 {
                     out.push(' ');

@@ -49,9 +49,8 @@ impl<'a> Resolver<'a, '_> {
     ) {
         let mut interface = Vec::new();
         for d in &e.interface {
-            if self.x3d_declaration(d, scope) {
-                interface.push((d.access, d.field_type, d.name.text));
-            }
+            self.x3d_declaration(d, scope);
+            interface.push((d.access, d.field_type, d.name.text));
         }
         let urls = urls(&e.urls);
         if urls.is_empty() {

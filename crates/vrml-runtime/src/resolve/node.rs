@@ -136,17 +136,15 @@ impl<'a> Resolver<'a, '_> {
         // X3D content: an X3D field type or keyword, or an exposedField (X3D's inputOutput)
         // in a Script, which 6.40 forbids; with the switch, an X3D-typed member is a member
         // like the others (routed, typed), and an exposedField one too.
-        if !self.x3d_declaration(d, scope) {
-            return;
-        }
-        if d.access == AccessKind::ExposedField
-            && !self.x3d(
+        // Read on either way: without the switch the error is reported once, not again at
+        // every ROUTE or IS that names the member.
+        self.x3d_declaration(d, scope);
+        if d.access == AccessKind::ExposedField {
+            self.x3d(
                 Code::Declaration,
                 scope.at(d.access_token.span()),
                 "a Script node cannot declare an exposedField (6.40)",
-            )
-        {
-            return;
+            );
         }
         let ty = d.field_type;
         let name = d.name.text;

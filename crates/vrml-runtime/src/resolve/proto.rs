@@ -175,9 +175,9 @@ impl<'a> Resolver<'a, '_> {
         let name = p.name.text;
         let mut interface: Vec<IfaceMember<'a>> = Vec::with_capacity(p.interface.len());
         for d in &p.interface {
-            if !self.x3d_declaration(d, scope) {
-                continue;
-            }
+            // Read on either way: without the switch the error is reported once, not again
+            // as "no such member" at every use.
+            self.x3d_declaration(d, scope);
             let ty = d.field_type;
             let member = d.name.text;
             // 4.7: member names are unique, and exposedField zzz is also set_zzz and

@@ -35,11 +35,10 @@ impl<'a> Resolver<'a, '_> {
     }
 
     /// The X3D parts of a declaration (its type, its access keyword), each reported by
-    /// [`Resolver::x3d`]; `true` when the declaration is to be read.
-    pub fn x3d_declaration(&mut self, d: &'a Declaration<'a>, scope: &Scope<'a, '_>) -> bool {
-        let mut ok = true;
+    /// [`Resolver::x3d`].
+    pub fn x3d_declaration(&mut self, d: &'a Declaration<'a>, scope: &Scope<'a, '_>) {
         if AccessKind::from_keyword(d.access_token.text).is_none() {
-            ok &= self.x3d(
+            self.x3d(
                 Code::X3d,
                 scope.at(d.access_token.span()),
                 &format!(
@@ -49,13 +48,12 @@ impl<'a> Resolver<'a, '_> {
             );
         }
         if d.field_type.is_x3d() {
-            ok &= self.x3d(
+            self.x3d(
                 Code::X3d,
                 scope.at(d.type_token.span()),
                 &format!("`{}` is not a VRML97 field type", d.type_token.text),
             );
         }
-        ok
     }
 
     /// Whether the scope is the main file's own, where nodes are the scene's (not a PROTO
