@@ -111,12 +111,19 @@ fn allowed(text: &str, warned: &str) -> (vrml_runtime::Resolved, String) {
     );
     let resolved = match resolve(text, true) {
         Ok(r) => r,
-        Err(e) => panic!("{:?}", e.errors.iter().map(|d| &d.message).collect::<Vec<_>>()),
+        Err(e) => panic!(
+            "{:?}",
+            e.errors.iter().map(|d| &d.message).collect::<Vec<_>>()
+        ),
     };
     assert!(
         resolved.warnings.iter().any(|w| w.message.contains(warned)),
         "{:?}",
-        resolved.warnings.iter().map(|w| &w.message).collect::<Vec<_>>()
+        resolved
+            .warnings
+            .iter()
+            .map(|w| &w.message)
+            .collect::<Vec<_>>()
     );
     let flat = vrml_runtime::write(&resolved.scene, &Default::default());
     let again = resolve(&flat, true).unwrap_or_else(|e| panic!("{flat}\n{:?}", e.errors));
@@ -167,9 +174,15 @@ ROUTE A.speed_changed TO B.set_speed
 ";
     let (resolved, flat) = allowed(text, "`SFDouble` is not a VRML97 field type");
     // The instance's value and the default, as read (f64: no digit lost), and the route.
-    assert!(flat.contains("field SFDouble mass 1.0000000000000002"), "{flat}");
+    assert!(
+        flat.contains("field SFDouble mass 1.0000000000000002"),
+        "{flat}"
+    );
     assert!(flat.contains("field SFDouble mass 299792458.123"), "{flat}");
-    assert!(flat.contains("field MFVec3d path [ 1 2 3, 4 5 6 ]"), "{flat}");
+    assert!(
+        flat.contains("field MFVec3d path [ 1 2 3, 4 5 6 ]"),
+        "{flat}"
+    );
     assert_eq!(resolved.scene.routes().len(), 1);
     let scripts: Vec<_> = resolved
         .scene
@@ -185,7 +198,11 @@ ROUTE A.speed_changed TO B.set_speed
     // A wrong count is an error like any other type's, with or without the switch.
     let bad = text.replace("mass 1.0000000000000002", "mass 1 2");
     let e = resolve(&bad, true).expect_err("two numbers are not an SFDouble");
-    assert!(e.errors[0].message.contains("expected SFDouble (a number), found 2"));
+    assert!(
+        e.errors[0]
+            .message
+            .contains("expected SFDouble (a number), found 2")
+    );
 }
 
 #[test]
@@ -218,7 +235,10 @@ fn every_x3d_type_reads_and_prints_back() {
     for (ty, value) in values {
         let text = format!("#VRML V2.0 utf8\nScript {{ field {ty} v {value} }}\n");
         let (_, flat) = allowed(&text, &format!("`{ty}` is not a VRML97 field type"));
-        assert!(flat.contains(&format!("field {ty} v {value}")), "{ty}: {flat}");
+        assert!(
+            flat.contains(&format!("field {ty} v {value}")),
+            "{ty}: {flat}"
+        );
     }
     // Each with too few numbers (or a bad item) is an error.
     for (ty, bad) in [
@@ -249,7 +269,11 @@ Foo { inputOnly 3 }
     let (resolved, flat) = allowed(text, "`inputOutput` is X3D's name for `exposedField`");
     assert!(flat.contains("radius 3"), "{flat}");
     assert_eq!(
-        resolved.warnings.iter().filter(|w| w.message.contains("X3D's name")).count(),
+        resolved
+            .warnings
+            .iter()
+            .filter(|w| w.message.contains("X3D's name"))
+            .count(),
         5
     );
     // `inputOnly 3` in an unknown node is a field, not a declaration.
@@ -265,7 +289,10 @@ fn fields_an_externproto_does_not_declare_are_kept() {
 EXTERNPROTO Editable [ exposedField SFVec3f translation ] \"missing.x3dv#Editable\"
 Editable { translation 1 2 3 rotation 1 0 0 1.5 }
 ";
-    let (resolved, flat) = allowed(text, "EXTERNPROTO `Editable` does not declare a field `rotation`");
+    let (resolved, flat) = allowed(
+        text,
+        "EXTERNPROTO `Editable` does not declare a field `rotation`",
+    );
     assert!(flat.contains("rotation 1 0 0 1.5"), "{flat}");
     for out in x3d_outputs(text, &resolved) {
         assert!(out.contains("rotation"), "{out}");
@@ -297,7 +324,10 @@ EXPORT Spin AS Spinner
     let (resolved, flat) = allowed(text, "which an X3D IMPORT names");
     assert_eq!(resolved.scene.x3d_statements().len(), 3);
     assert!(flat.contains("IMPORT Lamp.Bulb AS Light\n"), "{flat}");
-    assert!(flat.contains("ROUTE Spin.value_changed TO Light.set_rotation\n"), "{flat}");
+    assert!(
+        flat.contains("ROUTE Spin.value_changed TO Light.set_rotation\n"),
+        "{flat}"
+    );
     assert!(flat.contains("EXPORT Spin AS Spinner\n"), "{flat}");
     let outs = x3d_outputs(text, &resolved);
     for xml in [&outs[0], &outs[2]] {
@@ -305,8 +335,14 @@ EXPORT Spin AS Spinner
             xml.contains(r#"<IMPORT inlineDEF="Lamp" importedDEF="Bulb" AS="Light"/>"#),
             "{xml}"
         );
-        assert!(xml.contains(r#"toNode="Light" toField="set_rotation""#), "{xml}");
-        assert!(xml.contains(r#"<EXPORT localDEF="Spin" AS="Spinner"/>"#), "{xml}");
+        assert!(
+            xml.contains(r#"toNode="Light" toField="set_rotation""#),
+            "{xml}"
+        );
+        assert!(
+            xml.contains(r#"<EXPORT localDEF="Spin" AS="Spinner"/>"#),
+            "{xml}"
+        );
     }
     // Without a ROUTE to an imported node, IMPORT and EXPORT alone stay warnings: valid
     // VRML97 files from Castle carry EXPORTs.
@@ -325,7 +361,10 @@ DEF S Script { eventIn SFInt32 set_level url \"javascript: function set_level(l)
 ROUTE L.level_changed TO S.set_level
 ";
     let (resolved, flat) = allowed(text, "X3D's SFInt32 `LOD.level_changed`");
-    assert!(flat.contains("ROUTE L.level_changed TO S.set_level"), "{flat}");
+    assert!(
+        flat.contains("ROUTE L.level_changed TO S.set_level"),
+        "{flat}"
+    );
     for out in x3d_outputs(text, &resolved) {
         assert!(!out.contains("children_changed"), "{out}");
         assert!(out.contains("level_changed"), "{out}");
@@ -340,7 +379,10 @@ IMPORT I.X AS Y
 ";
     let document = vrml_parser::parse(text).expect("parses without the switch: fmt is syntax");
     let pretty = vrml_parser::canonical(&document);
-    assert!(pretty.contains("inputOutput SFDouble d 0.30000000000000004"), "{pretty}");
+    assert!(
+        pretty.contains("inputOutput SFDouble d 0.30000000000000004"),
+        "{pretty}"
+    );
     assert!(pretty.contains("IMPORT I.X AS Y"), "{pretty}");
     let again = vrml_parser::parse(&pretty).expect("parses");
     assert_eq!(vrml_parser::canonical(&again), pretty);

@@ -26,7 +26,9 @@ pub enum ErrorKind {
     #[error("`{0}` is a reserved word and cannot be used as a name")]
     ReservedWord(String),
     /// A declaration names a type that is neither one of the 20 field types nor an X3D one.
-    #[error("unknown field type `{0}` (neither one of VRML97's SFBool ... MFVec3f nor an X3D type)")]
+    #[error(
+        "unknown field type `{0}` (neither one of VRML97's SFBool ... MFVec3f nor an X3D type)"
+    )]
     UnknownFieldType(String),
     /// The file is not VRML97: no header, or a VRML 1.0 / X3D header.
     #[error("{0}")]

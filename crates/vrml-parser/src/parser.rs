@@ -460,8 +460,9 @@ impl<'s, 'o> Parser<'s, 'o> {
             Some(access) => access,
             // X3D's keywords (and types, below) are kept; the resolver reports them (an error
             // unless X3D content is allowed), so the parser does not warn twice.
-            None => AccessKind::from_x3d_keyword(access_token.text)
-                .expect("caller checked the keyword"),
+            None => {
+                AccessKind::from_x3d_keyword(access_token.text).expect("caller checked the keyword")
+            }
         };
         if self.lx.peek() != Kind::Word {
             return self.expected("a field type");

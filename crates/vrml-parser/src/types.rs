@@ -129,7 +129,9 @@ impl FieldType {
             T::SFDouble | T::MFDouble | T::MFBool => 1,
             T::SFVec2d | T::MFVec2d => 2,
             T::SFVec3d | T::MFVec3d => 3,
-            T::SFColorRGBA | T::MFColorRGBA | T::SFVec4f | T::MFVec4f | T::SFVec4d | T::MFVec4d => 4,
+            T::SFColorRGBA | T::MFColorRGBA | T::SFVec4f | T::MFVec4f | T::SFVec4d | T::MFVec4d => {
+                4
+            }
             T::SFMatrix3f | T::MFMatrix3f | T::SFMatrix3d | T::MFMatrix3d => 9,
             T::SFMatrix4f | T::MFMatrix4f | T::SFMatrix4d | T::MFMatrix4d => 16,
             _ => 0,

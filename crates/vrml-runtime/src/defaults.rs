@@ -100,7 +100,13 @@ pub(crate) fn initial(ty: FieldType) -> &'static FieldValue {
                 let side = (n as f64).sqrt() as usize;
                 let identity = matches!(n, 9 | 16);
                 let numbers = (0..n)
-                    .map(|i| if identity && i % (side + 1) == 0 { 1.0 } else { 0.0 })
+                    .map(|i| {
+                        if identity && i % (side + 1) == 0 {
+                            1.0
+                        } else {
+                            0.0
+                        }
+                    })
                     .collect();
                 FieldValue::X3d(crate::value::X3dValue { ty, numbers })
             })

@@ -94,21 +94,32 @@ pub(crate) fn flatten<'a>(scene: &'a Scene, options: &Options) -> X3d<'a> {
     for statement in scene.x3d_statements() {
         let name = |id: NodeId| flat.name(id);
         let converted = match statement {
-            vrml_runtime::X3dStatement::Import { inline, exported, name: local } => {
-                name(*inline).map(|inline| {
-                    let mut words = vec![inline, Cow::Borrowed("."), Cow::Borrowed(exported.as_str())];
-                    if local != exported {
-                        words.extend([Cow::Borrowed("AS"), Cow::Borrowed(local.as_str())]);
-                    }
-                    Statement::X3d(X3dStatement { keyword: Cow::Borrowed("IMPORT"), words })
+            vrml_runtime::X3dStatement::Import {
+                inline,
+                exported,
+                name: local,
+            } => name(*inline).map(|inline| {
+                let mut words = vec![inline, Cow::Borrowed("."), Cow::Borrowed(exported.as_str())];
+                if local != exported {
+                    words.extend([Cow::Borrowed("AS"), Cow::Borrowed(local.as_str())]);
+                }
+                Statement::X3d(X3dStatement {
+                    keyword: Cow::Borrowed("IMPORT"),
+                    words,
                 })
-            }
-            vrml_runtime::X3dStatement::Export { node, name: as_name } => name(*node).map(|local| {
+            }),
+            vrml_runtime::X3dStatement::Export {
+                node,
+                name: as_name,
+            } => name(*node).map(|local| {
                 let mut words = vec![local];
                 if let Some(as_name) = as_name {
                     words.extend([Cow::Borrowed("AS"), Cow::Borrowed(as_name.as_str())]);
                 }
-                Statement::X3d(X3dStatement { keyword: Cow::Borrowed("EXPORT"), words })
+                Statement::X3d(X3dStatement {
+                    keyword: Cow::Borrowed("EXPORT"),
+                    words,
+                })
             }),
             vrml_runtime::X3dStatement::Route { from, to } => {
                 let end = |end: &'a vrml_runtime::RouteEnd| match end {
@@ -129,7 +140,12 @@ pub(crate) fn flatten<'a>(scene: &'a Scene, options: &Options) -> X3d<'a> {
                 };
                 match (end(from), end(to)) {
                     (Some((from_node, from_field)), Some((to_node, to_field))) => {
-                        Some(Statement::Route(Route { from_node, from_field, to_node, to_field }))
+                        Some(Statement::Route(Route {
+                            from_node,
+                            from_field,
+                            to_node,
+                            to_field,
+                        }))
                     }
                     _ => None,
                 }
@@ -455,7 +471,12 @@ impl<'a> Flatten<'a> {
                 Value::Bools(v.numbers.iter().map(|&x| x != 0.0).collect())
             }
             FieldValue::X3d(v) => Value::Numbers {
-                text: Cow::Owned(join(&v.numbers, v.ty.x3d_arity().max(1), v.ty.is_mf(), push_f64)),
+                text: Cow::Owned(join(
+                    &v.numbers,
+                    v.ty.x3d_arity().max(1),
+                    v.ty.is_mf(),
+                    push_f64,
+                )),
                 mf: v.ty.is_mf(),
             },
         }

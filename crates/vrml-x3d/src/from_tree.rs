@@ -227,7 +227,9 @@ impl<'s> Convert<'s> {
         // name; VRML97's MFNode one becomes `children_changed`.
         let defs = self.frames.last().map(|f| &f.defs);
         let x3d_level = route.from_field.text == "level_changed"
-            && defs.and_then(|d| d.get(route.from_node.text)).is_some_and(|d| d.type_name == "LOD")
+            && defs
+                .and_then(|d| d.get(route.from_node.text))
+                .is_some_and(|d| d.type_name == "LOD")
             && defs
                 .and_then(|d| d.get(route.to_node.text))
                 .is_some_and(|d| d.int_inputs.contains(&route.to_field.text));
@@ -373,7 +375,10 @@ impl<'s> Convert<'s> {
                     .filter_map(|e| match e {
                         syntax::BodyElement::Declaration(d)
                             if d.field_type == FieldType::SFInt32
-                                && matches!(d.access, AccessKind::EventIn | AccessKind::ExposedField) =>
+                                && matches!(
+                                    d.access,
+                                    AccessKind::EventIn | AccessKind::ExposedField
+                                ) =>
                         {
                             Some(d.name.text)
                         }

@@ -799,3 +799,90 @@ fn allow_x3d_turns_x3d_content_into_warnings() {
     let expanded = wrl(&["expand", "--allow-x3d", "-"], Some(text));
     assert!(String::from_utf8_lossy(&expanded.stdout).contains("field SFDouble d 1.5"));
 }
+
+/// X3D content in PROTO interfaces, X3D access keywords, IMPORT and a ROUTE to an imported
+/// node, through every command: `check` fails without `--allow-x3d` (saying so) and passes
+/// with warnings with it; `fmt` keeps it as written; `expand` keeps the SFDouble and the IMPORT
+/// and its output checks again to the same text; `convert` writes them in both encodings, with
+/// and without `--expand`.
+#[test]
+fn allow_x3d_carries_x3d_content_through_every_command() {
+    let text = b"#VRML V2.0 utf8
+PROTO Mass [ inputOutput SFDouble kg 1.0000000000000002 ] {
+  Script { field SFDouble kg IS kg }
+}
+Mass { kg 0.30000000000000004 }
+DEF Lamp Inline { url \"lamp.wrl\" }
+DEF Clock TimeSensor { }
+IMPORT Lamp.Bulb AS Light
+ROUTE Clock.isActive TO Light.set_on
+";
+    let strict = wrl(&["check", "-"], Some(text));
+    assert_eq!(strict.status.code(), Some(1));
+    let errors = stderr(&strict);
+    assert_eq!(errors.matches(": error: ").count(), 4, "{errors}");
+    assert_eq!(errors.matches("--allow-x3d").count(), 4, "{errors}");
+    let allowed = wrl(&["check", "--allow-x3d", "-"], Some(text));
+    assert_eq!(allowed.status.code(), Some(0), "{}", stderr(&allowed));
+    assert!(stderr(&allowed).contains("X3D content, kept (--allow-x3d)"));
+
+    let pretty = wrl(&["fmt", "-"], Some(text));
+    assert_eq!(pretty.status.code(), Some(0), "{}", stderr(&pretty));
+    let pretty = String::from_utf8_lossy(&pretty.stdout).into_owned();
+    assert!(
+        pretty.contains("inputOutput SFDouble kg 1.0000000000000002"),
+        "{pretty}"
+    );
+    assert!(pretty.contains("IMPORT Lamp.Bulb AS Light"), "{pretty}");
+
+    let expanded = wrl(&["expand", "--allow-x3d", "-"], Some(text));
+    assert_eq!(expanded.status.code(), Some(0), "{}", stderr(&expanded));
+    let flat = String::from_utf8_lossy(&expanded.stdout).into_owned();
+    assert!(
+        flat.contains("field SFDouble kg 0.30000000000000004"),
+        "{flat}"
+    );
+    assert!(
+        flat.contains("IMPORT Lamp.Bulb AS Light\nROUTE Clock.isActive TO Light.set_on\n"),
+        "{flat}"
+    );
+    let again = wrl(&["expand", "--allow-x3d", "-"], Some(flat.as_bytes()));
+    assert_eq!(String::from_utf8_lossy(&again.stdout), flat, "a fixpoint");
+    let refused = wrl(&["expand", "-"], Some(flat.as_bytes()));
+    assert_eq!(
+        refused.status.code(),
+        Some(1),
+        "the expansion is X3D content still"
+    );
+
+    let input = temp("x3d-content.wrl");
+    std::fs::write(&input, text).expect("writable");
+    for expand in [false, true] {
+        for ext in ["x3d", "x3dv"] {
+            let out = temp(&format!("x3d-content-{expand}.{ext}"));
+            let mut args = vec!["convert", "--allow-x3d"];
+            if expand {
+                args.push("--expand");
+            }
+            let (input, out_arg) = (input.to_string_lossy(), out.to_string_lossy());
+            args.extend([&*input, "-o", &*out_arg]);
+            let run = wrl(&args, None);
+            assert_eq!(run.status.code(), Some(0), "{}", stderr(&run));
+            let written = std::fs::read_to_string(&out).expect("written");
+            assert!(written.contains("SFDouble"), "{written}");
+            assert!(written.contains("IMPORT"), "{written}");
+            assert!(written.contains("Light"), "{written}");
+        }
+        let refused = wrl(
+            &[
+                "convert",
+                &input.to_string_lossy(),
+                "-o",
+                &temp("no.x3d").to_string_lossy(),
+            ],
+            None,
+        );
+        assert_eq!(refused.status.code(), Some(1), "not without the switch");
+        assert!(stderr(&refused).contains("--allow-x3d"));
+    }
+}

@@ -202,7 +202,8 @@ impl<'a> Resolver<'a, '_> {
                     // X3D-era writers (Titania) put NULL in MFNode lists; a list of nodes holds
                     // nodes only (5.7), so with the switch the NULL is left out.
                     if let Value::Null(t) = item {
-                        let what = "NULL in an MFNode list, which holds nodes only (5.7); it is left out";
+                        let what =
+                            "NULL in an MFNode list, which holds nodes only (5.7); it is left out";
                         if self.options.allow_x3d {
                             self.x3d(Code::BadValue, scope.at(t.span()), what);
                             continue;

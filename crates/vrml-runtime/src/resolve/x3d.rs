@@ -67,7 +67,11 @@ impl<'a> Resolver<'a, '_> {
     /// IMPORTed nodes can be), the others have no meaning in a VRML97 scene and are left out.
     /// Without the switch they are left out too (valid VRML97 files from Castle carry
     /// EXPORTs), and a ROUTE that names an IMPORTed node is the error.
-    pub fn x3d_statement(&mut self, x: &'a vrml_parser::X3dStatement<'a>, scope: &mut Scope<'a, '_>) {
+    pub fn x3d_statement(
+        &mut self,
+        x: &'a vrml_parser::X3dStatement<'a>,
+        scope: &mut Scope<'a, '_>,
+    ) {
         let at = scope.at(x.keyword.span());
         let words: Vec<&'a str> = x.tokens.iter().map(|t| t.text).collect();
         let keyword = x.keyword.text;
@@ -78,7 +82,9 @@ impl<'a> Resolver<'a, '_> {
         }
         let kept = matches!(keyword, "IMPORT" | "EXPORT") && self.options.allow_x3d;
         if !kept {
-            let message = format!("X3D statement `{keyword}` has no meaning in VRML97; it is left out of the resolved scene");
+            let message = format!(
+                "X3D statement `{keyword}` has no meaning in VRML97; it is left out of the resolved scene"
+            );
             self.warn(Code::X3d, at, message);
             return;
         }
@@ -88,15 +94,31 @@ impl<'a> Resolver<'a, '_> {
         }
         let node = words.first().copied().unwrap_or("");
         let Some(binding) = self.lookup(scope, node) else {
-            let message = format!("{keyword} names `{node}`, but there is no DEF `{node}` before it in this scope; left out");
+            let message = format!(
+                "{keyword} names `{node}`, but there is no DEF `{node}` before it in this scope; left out"
+            );
             self.warn(Code::X3d, scope.at(x.tokens[0].span()), message);
             return;
         };
         let statement = match (keyword, &words[..]) {
-            ("IMPORT", [_, _, exported]) => X3dStatement::Import { inline: binding.node, exported: (*exported).into(), name: (*exported).into() },
-            ("IMPORT", [_, _, exported, _, name]) => X3dStatement::Import { inline: binding.node, exported: (*exported).into(), name: (*name).into() },
-            (_, [_]) => X3dStatement::Export { node: binding.node, name: None },
-            (_, [_, _, name]) => X3dStatement::Export { node: binding.node, name: Some((*name).into()) },
+            ("IMPORT", [_, _, exported]) => X3dStatement::Import {
+                inline: binding.node,
+                exported: (*exported).into(),
+                name: (*exported).into(),
+            },
+            ("IMPORT", [_, _, exported, _, name]) => X3dStatement::Import {
+                inline: binding.node,
+                exported: (*exported).into(),
+                name: (*name).into(),
+            },
+            (_, [_]) => X3dStatement::Export {
+                node: binding.node,
+                name: None,
+            },
+            (_, [_, _, name]) => X3dStatement::Export {
+                node: binding.node,
+                name: Some((*name).into()),
+            },
             _ => return,
         };
         self.x3d(Code::X3d, at, &format!("`{keyword}` (19775-1 4.9.3)"));
@@ -106,13 +128,20 @@ impl<'a> Resolver<'a, '_> {
     /// A ROUTE with an end that an IMPORT named: `true` when it was one (handled here: kept
     /// with `allow_x3d`, an error naming the switch without it).
     pub fn imported_route(&mut self, r: &'a Route<'a>, scope: &mut Scope<'a, '_>) -> bool {
-        let imported = |t: &Token<'a>| self.imported.contains(&t.text) && !scope.defs.contains_key(t.text);
+        let imported =
+            |t: &Token<'a>| self.imported.contains(&t.text) && !scope.defs.contains_key(t.text);
         let (from_imported, to_imported) = (imported(&r.from_node), imported(&r.to_node));
         if !from_imported && !to_imported {
             return false;
         }
-        let name = if from_imported { r.from_node.text } else { r.to_node.text };
-        let what = format!("ROUTE names `{name}`, which an X3D IMPORT names (19775-1 4.9.3): an X3D browser binds it once the Inline has loaded");
+        let name = if from_imported {
+            r.from_node.text
+        } else {
+            r.to_node.text
+        };
+        let what = format!(
+            "ROUTE names `{name}`, which an X3D IMPORT names (19775-1 4.9.3): an X3D browser binds it once the Inline has loaded"
+        );
         if !self.x3d(Code::X3d, scope.at(r.keyword.span()), &what) {
             return true;
         }
@@ -124,8 +153,20 @@ impl<'a> Resolver<'a, '_> {
             let (id, event) = end.targets.first()?.clone();
             Some(RouteEnd::Node(id, event.to_string()))
         };
-        let from = end(self, &r.from_node, &r.from_field, super::fields::Dir::Out, from_imported);
-        let to = end(self, &r.to_node, &r.to_field, super::fields::Dir::In, to_imported);
+        let from = end(
+            self,
+            &r.from_node,
+            &r.from_field,
+            super::fields::Dir::Out,
+            from_imported,
+        );
+        let to = end(
+            self,
+            &r.to_node,
+            &r.to_field,
+            super::fields::Dir::In,
+            to_imported,
+        );
         if let (Some(from), Some(to)) = (from, to)
             && self.in_scene(scope)
         {

@@ -76,7 +76,10 @@ impl X3dStatement {
                     format!("IMPORT {inline}.{exported} AS {local}")
                 }
             }
-            X3dStatement::Export { node, name: as_name } => match as_name {
+            X3dStatement::Export {
+                node,
+                name: as_name,
+            } => match as_name {
                 Some(as_name) => format!("EXPORT {} AS {as_name}", name(*node)?),
                 None => format!("EXPORT {}", name(*node)?),
             },

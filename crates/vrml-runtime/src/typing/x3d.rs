@@ -46,7 +46,11 @@ pub(super) fn type_x3d(
                 let pixels = (*w as usize).saturating_mul(*h as usize);
                 if *w < 0.0 || *h < 0.0 || !(0.0..=4.0).contains(c) || tail.len() < pixels {
                     return Err(TypeError::new(
-                        format!("expected {}, found an image of {w} x {h} x {c} with {} pixel(s) left", expected(ty), tail.len()),
+                        format!(
+                            "expected {}, found an image of {w} x {h} x {c} with {} pixel(s) left",
+                            expected(ty),
+                            tail.len()
+                        ),
                         value.first().span(),
                     ));
                 }
@@ -54,7 +58,11 @@ pub(super) fn type_x3d(
             }
             if !rest.is_empty() {
                 return Err(TypeError::new(
-                    format!("expected {}, found {} number(s) after the last image", expected(ty), rest.len()),
+                    format!(
+                        "expected {}, found {} number(s) after the last image",
+                        expected(ty),
+                        rest.len()
+                    ),
                     value.first().span(),
                 ));
             }
