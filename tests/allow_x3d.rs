@@ -395,20 +395,9 @@ IMPORT I.X AS Y
 #[test]
 fn corpus_x3d_content_resolves_with_the_switch() {
     let Some(root) = common::corpus() else { return };
-    let files = [
-        "castle-engine+demo-models/shadow_volumes/fountain.wrl",
-        "castle-engine+demo-models/nurbs/errors/no_longer_supported_vrml97_amendment_nurbs/nurbs_curve_interpolators.wrl",
-        "create3000+titania/Library/Tests/PROTO/RandomSwitcher_proto.wrl",
-        "create3000+titania/Library/Tests/PROTO/References.wrl",
-        "create3000+titania/Library/Tests/PROTO/Particle/Particle.wrl",
-        "create3000+titania/Library/Tests/PROTO/Particle/particleEmmiter.wrl",
-        "create3000+titania/Library/Tests/Basic/SelfReference.wrl",
-        "create3000+titania/Library/Tests/Navigation/LOD.wrl",
-        "create3000+titania/Library/Tests/Scripting/UserDefinedFields.wrl",
-        "create3000+titania/Library/Tests/PROTO/GoldenSphereAnimation.wrl",
-    ];
+    let files = common::X3D_CONTENT;
     let mut failures = Vec::new();
-    for path in files {
+    for &path in files {
         let resolve = |allow_x3d: bool| {
             let (text, result) = common::resolve_with(&root, path, allow_x3d).expect("parses");
             (text, result)

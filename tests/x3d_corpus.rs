@@ -7,8 +7,9 @@
 //! * load in X_ITE (`../shared/peers/parse.sh xite`) without an error or warning the original
 //!   did not also give (an EXTERNPROTO URN it cannot fetch, say).
 //!
-//! `cargo test` runs a fixed sample of 25 files; `X3D_CORPUS=all` runs every valid file
-//! (`scripts/x3d-corpus.sh` does, in a release build, and writes a report). The outputs are written
+//! The files: every valid corpus file, and the X3D-content ones (`common::X3D_CONTENT`), read
+//! with `allow_x3d`. `cargo test` runs a fixed sample ([`SAMPLE`]); `X3D_CORPUS=all` runs every
+//! file (`scripts/x3d-corpus.sh` does, in a release build, and writes a report). The outputs are written
 //! into a mirror of the corpus folders made of symbolic links, so that relative URLs (textures,
 //! Inlines, EXTERNPROTOs) resolve from the outputs as from the originals, without writing into
 //! the corpus.
@@ -22,8 +23,20 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use vrml_x3d::Encoding;
 
-/// Files in the `cargo test` sample.
-const SAMPLE: usize = 25;
+/// The `cargo test` sample: a fixed list, so that a run checks the same files whatever the
+/// corpus holds, chosen for what they exercise (PROTO with IS and ROUTEs, Script, Inline,
+/// textures, EXTERNPROTO, unknown nodes, X3D content) and for their speed: the whole run takes
+/// about 2 minutes on 2 cores (most of it the peers: view3dscene and X_ITE start per file).
+const SAMPLE: &[&str] = &[
+    "bradenmcd+openvrml/models/Anchor.wrl",
+    "castle-engine+demo-models/vrml_2/normals.wrl",
+    "coin3d+coin/models/vrml97/script/simple-boolean.wrl",
+    "create3000+titania/Library/Tests/PROTO/Material.wrl",
+    "latheefth+FreeWRL/freewrl/tests/15.wrl",
+    "mufti11+white_dune/docs/x3d/BooleanTriggerPROTO.wrl",
+    "create3000+titania/Library/Tests/PROTO/GoldenSphereAnimation.wrl",
+    "create3000+titania/Library/Tests/Scripting/UserDefinedFields.wrl",
+];
 
 /// Differences the peers show that the X3D cannot avoid: `(file, what the peer says, why)`.
 /// A new warning or a failed check of `file` that contains `what` is reported, not failed.
@@ -60,6 +73,47 @@ const KNOWN: &[(&str, &str, &str)] = &[
         "incompatible as an IS mapping",
         "IS connects a field to an interface eventIn, which Table 4.4 forbids (the resolver \
          warns): X_ITE's XML reader says so, its VRML reader does not",
+    ),
+    (
+        "fountain.wrl",
+        "EditableTransform",
+        "the EXTERNPROTO's file (prototypes/useful_prototypes.x3dv) is not in the corpus, and \
+         the instances give a field the EXTERNPROTO does not declare (4.9; --allow-x3d keeps \
+         it): Castle's VRML reader stops the file at the first one, its XML reader and X_ITE \
+         report each instance instead",
+    ),
+    (
+        "nurbs_curve_interpolators.wrl",
+        "",
+        "VRML97 NURBS-amendment nodes whose names X3D took with other fields (X3D's \
+         NurbsCurve.controlPoint is a Coordinate node, 19775-1 27.4.3): the converter keeps \
+         unknown nodes as written, and X3D readers type them by X3D's interface (Castle keeps \
+         the file in its errors/no_longer_supported folder)",
+    ),
+    (
+        "UserDefinedFields.wrl",
+        "render exit",
+        "view3dscene stops at the MFImage declaration (see above): the original is blank after \
+         it, the XML does not load at all",
+    ),
+    (
+        "SelfReference.wrl",
+        "Cycles in graph",
+        "a Script field that USEs its own Script (as self-referential-script above)",
+    ),
+    (
+        "SelfReference.wrl",
+        "not allowed in the field value of the node MetadataSet",
+        "Titania writes scene nodes into MetadataSet.value, where X3D allows metadata nodes only \
+         (19775-1 7.4.3): Castle's X3D readers say so, its VRML reader does not",
+    ),
+    (
+        "LOD.wrl",
+        "",
+        "Castle's VRML reader stops the original at `LOD.level` inside Titania's MetadataSet \
+         (\"will skip the rest of the file\"), so the original is blank where the X3D loads whole \
+         and renders; and the LOD stands in MetadataSet.value, where X3D allows metadata nodes \
+         only (19775-1 7.4.3), which Castle's X3D readers report",
     ),
     (
         "nurbs_dune_tests.wrl",
@@ -127,12 +181,12 @@ fn peers() -> Peers {
     }
 }
 
-/// The valid corpus files that resolve, with `allow_x3d` (the X3D content in Script
-/// declarations that some of them have is then kept as written).
+/// The valid corpus files and the X3D-content ones that resolve, with `allow_x3d` (their X3D
+/// content is then kept as written).
 fn files(root: &Path) -> Vec<String> {
     common::expectations(root)
         .into_iter()
-        .filter(|e| e.expect == "valid")
+        .filter(|e| e.expect == "valid" || common::X3D_CONTENT.contains(&e.path.as_str()))
         .map(|e| e.path)
         .filter(|path| resolve(root, path).is_some_and(|(_, result)| result.is_ok()))
         .collect()
@@ -478,8 +532,7 @@ fn converted_corpus_loads_and_renders_the_same_in_castle_and_x_ite() {
     } else if whole {
         only.split(',').map(String::from).collect()
     } else {
-        let step = (all.len() / SAMPLE).max(1);
-        all.iter().step_by(step).take(SAMPLE).cloned().collect()
+        SAMPLE.iter().map(|s| s.to_string()).collect()
     };
     let mirror_root = std::env::temp_dir().join(format!("wrl-x3d-corpus-{}", std::process::id()));
     let made = Mutex::new(HashSet::new());
@@ -563,5 +616,12 @@ fn converted_corpus_loads_and_renders_the_same_in_castle_and_x_ite() {
     ));
     let _ = std::fs::remove_dir_all(&mirror_root);
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    assert!(whole || results.len() >= SAMPLE.min(all.len()));
+    // Every sample file is in the corpus and resolves (a sample file gone is a failure, not a
+    // smaller sample).
+    for path in SAMPLE {
+        assert!(
+            whole || all.iter().any(|p| p == path),
+            "{path}: not a valid corpus file that resolves"
+        );
+    }
 }

@@ -267,3 +267,21 @@ fn resolve_options(
     let result = vrml_runtime::resolve(&document, &options);
     Some((text, result))
 }
+
+/// The corpus files that are X3D content under a VRML97 header which `--allow-x3d` reads
+/// (`tests/corpus_resolve.rs` lists them with what VRML97 says of each; three more there are
+/// not X3D constructs and stay errors: a USE of one PROTO default's DEF in another, and PROTO
+/// instances USEd inside their own field values).
+#[allow(dead_code)]
+pub const X3D_CONTENT: &[&str] = &[
+    "castle-engine+demo-models/shadow_volumes/fountain.wrl",
+    "castle-engine+demo-models/nurbs/errors/no_longer_supported_vrml97_amendment_nurbs/nurbs_curve_interpolators.wrl",
+    "create3000+titania/Library/Tests/PROTO/RandomSwitcher_proto.wrl",
+    "create3000+titania/Library/Tests/PROTO/References.wrl",
+    "create3000+titania/Library/Tests/PROTO/Particle/Particle.wrl",
+    "create3000+titania/Library/Tests/PROTO/Particle/particleEmmiter.wrl",
+    "create3000+titania/Library/Tests/Basic/SelfReference.wrl",
+    "create3000+titania/Library/Tests/Navigation/LOD.wrl",
+    "create3000+titania/Library/Tests/Scripting/UserDefinedFields.wrl",
+    "create3000+titania/Library/Tests/PROTO/GoldenSphereAnimation.wrl",
+];

@@ -494,7 +494,7 @@ impl<'s> Convert<'s> {
         match element {
             syntax::BodyElement::Field { name, value } => {
                 self.comments_into(name.pre, items, Item::Comment);
-                let (field_type, script_url) = field_type(ty, declared, name.text);
+                let (field_type, script_url) = field_type(ty, type_name, declared, name.text);
                 let x3d_name = match ty {
                     Type::Builtin(_) => names::field(type_name, name.text),
                     _ => name.text,
@@ -616,6 +616,13 @@ impl<'s> Convert<'s> {
                 for item in &list.items {
                     match item {
                         V::Node(statement) => nodes.push(self.node_statement(statement, comments)),
+                        // X3D-era writers put NULL in MFNode lists (read with `allow_x3d`); a
+                        // list of nodes holds nodes only, so it is left out, as the resolver
+                        // leaves it out.
+                        V::Null(t) => {
+                            let message = "NULL in an MFNode list: left out".to_string();
+                            self.warn(Code::BadValue, t, message);
+                        }
                         _ => ok = false,
                     }
                 }
@@ -768,6 +775,7 @@ fn member<'s>(decl: &syntax::Declaration<'s>) -> Member<'s> {
 /// whether its strings are Script urls (an instance's field IS-connected to one).
 fn field_type(
     ty: &Type<'_>,
+    type_name: &str,
     declared: &[(&str, Option<FieldType>)],
     name: &str,
 ) -> (Option<FieldType>, bool) {
@@ -791,7 +799,9 @@ fn field_type(
             Some(m) => (m.ty, m.script_url),
             None => (None, false),
         },
-        Type::Unknown => (None, false),
+        // Not VRML97, but maybe an X3D node whose values X3D readers type (an MFString
+        // must then be quoted in XML).
+        Type::Unknown => (names::x3d_field_type(type_name, name), false),
     }
 }
 

@@ -5,6 +5,8 @@
 //! renamed three fields, the access types, and the ECMAScript protocol, and it writes in XML which
 //! parent field a node stands in (`containerField`, 19776-1 4.3.5) with a default per node type.
 
+use vrml_parser::FieldType;
+
 /// The X3D name of field `name` of the built-in node `node`:
 /// * `Switch.choice` is `children` (19775-1 10.4.4: Switch is an X3DGroupingNode),
 /// * `LOD.level` is `children` (19775-1 23.4.3),
@@ -140,4 +142,21 @@ mod tests {
         assert_eq!(default_container("MetadataString"), "metadata");
         assert_eq!(default_container("SomePrototype"), "children");
     }
+}
+
+/// The type of field `field` of `node` for node types VRML97 does not have but X3D does, as far
+/// as VRML97-era files use them (X3D-era tools write metadata into VRML97 files): what lets the
+/// converter write their values as X3D readers expect (19775-1 7.4 Metadata nodes).
+pub fn x3d_field_type(node: &str, field: &str) -> Option<FieldType> {
+    let ty = match (node, field) {
+        (_, "name" | "reference") if node.starts_with("Metadata") => FieldType::SFString,
+        ("MetadataString", "value") => FieldType::MFString,
+        ("MetadataDouble", "value") => FieldType::MFDouble,
+        ("MetadataFloat", "value") => FieldType::MFFloat,
+        ("MetadataInteger", "value") => FieldType::MFInt32,
+        ("MetadataBoolean", "value") => FieldType::MFBool,
+        ("MetadataSet", "value") => FieldType::MFNode,
+        _ => return None,
+    };
+    Some(ty)
 }
