@@ -82,13 +82,15 @@ fn push_number(out: &mut String, token: &str, decimal: bool) {
     }
     // `0X7F` is as valid as `0x7F` in VRML97 (A.4) and X3D, but some X3D readers (Castle Game
     // Engine) take only the lower-case prefix.
-    match token.find('X') {
-        Some(i) if i > 0 && token.as_bytes()[i - 1] == b'0' => {
-            out.push_str(&token[..i]);
-            out.push('x');
-            out.push_str(&token[i + 1..]);
-        }
-        _ => out.push_str(token),
+    // (The prefix stands first or after a sign: no search through every number.)
+    let bytes = token.as_bytes();
+    let at = usize::from(matches!(bytes.first(), Some(b'+' | b'-')));
+    if bytes.get(at) == Some(&b'0') && bytes.get(at + 1) == Some(&b'X') {
+        out.push_str(&token[..at + 1]);
+        out.push('x');
+        out.push_str(&token[at + 2..]);
+    } else {
+        out.push_str(token);
     }
 }
 

@@ -250,7 +250,7 @@ impl<'w> Xml<'w> {
             }
             Init::Value(value) => {
                 if let Some(text) = attribute(value) {
-                    e.push_attribute(("value", &*xml_chars(&text)));
+                    push_value(&mut e, "value", &text);
                 }
                 self.w.write_event(Event::Empty(e))
             }
@@ -290,7 +290,7 @@ impl<'w> Xml<'w> {
         };
         if node.kind != NodeKind::ProtoInstance {
             for (name, text) in attributes(node, code.is_some()) {
-                e.push_attribute((name, &*xml_chars(&text)));
+                push_value(&mut e, name, &text);
             }
         }
         let connects = connections(node);
@@ -518,6 +518,26 @@ fn mfstring(strings: &[Cow<'_, str>]) -> String {
         vrml_parser::write::quote(&mut out, s);
     }
     out
+}
+
+/// Push attribute `name="text"`. Field values are most of a big file (a coordinate array is
+/// one attribute of tens of megabytes), and nearly all need nothing done: such a value is
+/// checked in one pass over its bytes and written as it is; any other goes through
+/// [`xml_chars`] and the writer's escaping.
+fn push_value(e: &mut BytesStart<'_>, name: &str, text: &str) {
+    // Bytes that need neither escaping (`<>&'"`, tab, LF, CR and other C0 controls) nor
+    // replacement (0xEF may start U+FFFE or U+FFFF).
+    let plain = text
+        .bytes()
+        .all(|b| b >= 0x20 && !matches!(b, b'<' | b'>' | b'&' | b'\'' | b'"' | 0xEF));
+    if plain {
+        e.push_attribute(quick_xml::events::attributes::Attribute {
+            key: quick_xml::name::QName(name),
+            value: Cow::Borrowed(text),
+        });
+    } else {
+        e.push_attribute((name, &*xml_chars(text)));
+    }
 }
 
 /// Text XML 1.0 can hold (2.2 Char): C0 controls other than tab, LF and CR, and the
