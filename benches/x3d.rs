@@ -31,14 +31,19 @@ fn expand(text: &str) -> usize {
     out.0
 }
 
+/// As `wrl convert` does it: the conversion as written (from the syntax tree) beside the
+/// check (the resolve), on another thread; `--expand` flattens the resolved scene after it.
 fn convert(text: &str, encoding: Encoding, flat: bool) -> usize {
     let document = vrml_parser::parse(text).expect("benchmark input parses");
-    let resolved = resolve(&document);
     let options = vrml_x3d::Options::default();
-    let x3d = if flat {
-        vrml_x3d::flatten(&resolved.scene, &options)
-    } else {
-        vrml_x3d::convert(&document, &options).x3d
+    let (resolved, converted) = std::thread::scope(|s| {
+        let converted = (!flat).then(|| s.spawn(|| vrml_x3d::convert(&document, &options).x3d));
+        let resolved = resolve(&document);
+        (resolved, converted.map(|h| h.join().expect("converts")))
+    });
+    let x3d = match converted {
+        Some(x3d) => x3d,
+        None => vrml_x3d::flatten(&resolved.scene, &options),
     };
     let mut out = CountingSink(0);
     vrml_x3d::write_to(&x3d, encoding, &mut out).expect("writes");

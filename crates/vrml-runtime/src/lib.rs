@@ -74,8 +74,7 @@
 //! Inline worlds are read by [`inline()`], a pass of its own after [`resolve()`]. Script code
 //! is kept, not run. X3D features in VRML97 files (X3D field types, exposedField in a Script,
 //! IMPORT/EXPORT) are errors or dropped with a warning, as VRML97 says; with
-//! [`Options::allow_x3d`], Script declarations of X3D field types and exposedFields are
-//! warnings and kept (X3D field types in PROTO and EXTERNPROTO interfaces are still errors).
+//! [`Options::allow_x3d`] they are warnings and carried through (see there).
 
 #![forbid(unsafe_code)]
 
@@ -141,9 +140,18 @@ pub struct Options<'a> {
     /// default) uses what the machine has. (Conversion splits a big array in two at most.)
     pub threads: usize,
     /// Read X3D content in a VRML97 file with a warning instead of an error (default false:
-    /// VRML97 and OpenVRML's bad suite reject it): a Script declaration of an X3D field type
-    /// (`field SFDouble d 1.5`) or access (`exposedField`) is kept as written on its node
-    /// ([`Node::extensions`]), so the resolved printer writes it back unchanged.
+    /// VRML97 and OpenVRML's bad suite reject it, and each error names the switch):
+    /// * the 22 X3D field types ([`FieldType::X3D`](vrml_parser::FieldType::X3D): SFDouble,
+    ///   SFColorRGBA, SFVec3d, SFMatrix4f, MFBool, ...) in PROTO, EXTERNPROTO and Script
+    ///   declarations: typed members like any other ([`X3dValue`], `f64` numbers), routed, IS'd
+    ///   and printed back as read;
+    /// * X3D's access keywords (`initializeOnly`, `inputOutput`, `inputOnly`, `outputOnly`) and
+    ///   exposedField in a Script (6.40 forbids it);
+    /// * fields an EXTERNPROTO does not declare (4.9), kept on its instances as written;
+    /// * NULL in an MFNode list, left out (a list of nodes holds nodes only);
+    /// * IMPORT and EXPORT (19775-1 4.9.3), and ROUTEs that name IMPORTed nodes, kept in the
+    ///   scene ([`Scene::x3d_statements`]) and printed after the routes;
+    /// * a ROUTE from `LOD.level_changed` to an SFInt32 eventIn: X3D's SFInt32 event, kept.
     pub allow_x3d: bool,
 }
 

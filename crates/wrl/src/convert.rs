@@ -70,7 +70,19 @@ pub fn run(args: &Args) -> Outcome {
         Err(outcome) => return outcome,
     };
     let main = (input.name.as_str(), input.text.as_str());
-    let resolved = match resolve(&input, &document, &args.resolve, &options) {
+    let x3d_options = vrml_x3d::Options::default();
+    // The conversion as written reads the syntax tree, not the resolved scene: it runs beside
+    // the check (a big file's resolve and conversion each take a core), and is dropped if the
+    // check fails.
+    let (resolved, converted) = std::thread::scope(|s| {
+        let converted =
+            (!args.expand).then(|| s.spawn(|| vrml_x3d::convert(&document, &x3d_options)));
+        let resolved = resolve(&input, &document, &args.resolve, &options);
+        let converted =
+            converted.map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)));
+        (resolved, converted)
+    });
+    let resolved = match resolved {
         Ok(resolved) => resolved,
         Err(e) => {
             let all = found.iter().chain(&e.errors).chain(&e.warnings);
@@ -80,12 +92,9 @@ pub fn run(args: &Args) -> Outcome {
     };
     match format {
         Format::X3d { encoding, gzip } => {
-            let x3d_options = vrml_x3d::Options::default();
-            let (x3d, warnings) = if args.expand {
-                (vrml_x3d::flatten(&resolved.scene, &x3d_options), Vec::new())
-            } else {
-                let converted = vrml_x3d::convert(&document, &x3d_options);
-                (converted.x3d, converted.warnings)
+            let (x3d, warnings) = match converted {
+                None => (vrml_x3d::flatten(&resolved.scene, &x3d_options), Vec::new()),
+                Some(converted) => (converted.x3d, converted.warnings),
             };
             let all = found.iter().chain(&resolved.warnings).chain(&warnings);
             reporter.report(main, &resolved.sources, all);

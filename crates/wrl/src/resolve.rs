@@ -18,8 +18,10 @@ pub struct ResolveArgs {
     /// Do not let the native TriangleGrid and FractMountain take over nodes of those names.
     #[arg(long)]
     pub no_natives: bool,
-    /// Read X3D content in VRML97 files (X3D field types and exposedField in Script
-    /// declarations) with a warning instead of an error, and keep it as written.
+    /// Read X3D content in VRML97 files with a warning instead of an error, and keep it: X3D
+    /// field types and access keywords in PROTO, EXTERNPROTO and Script declarations,
+    /// exposedField in a Script, fields an EXTERNPROTO does not declare, NULL in MFNode lists,
+    /// IMPORT/EXPORT and ROUTEs to IMPORTed nodes, X3D's SFInt32 LOD.level_changed.
     #[arg(long)]
     pub allow_x3d: bool,
 }
