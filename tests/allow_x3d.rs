@@ -308,6 +308,24 @@ Group { children [ Shape { } NULL Group { } ] }
     let root = resolved.scene.roots()[0];
     assert_eq!(resolved.scene.children(root).count(), 2);
     assert!(!flat.contains("NULL"), "{flat}");
+    // The converter leaves it out too (with a warning), in a Script's MFNode field as well.
+    let script = "#VRML V2.0 utf8\nDEF S Script { field MFNode n [ USE S NULL ] }\n";
+    let document = vrml_parser::parse(script).expect("parses");
+    let converted = vrml_x3d::convert(&document, &vrml_x3d::Options::default());
+    assert!(
+        converted
+            .warnings
+            .iter()
+            .any(|w| w.message.contains("NULL"))
+    );
+    for encoding in [vrml_x3d::Encoding::Xml, vrml_x3d::Encoding::Classic] {
+        let out = vrml_x3d::write(&converted.x3d, encoding);
+        assert!(!out.contains("NULL"), "{out}");
+        assert!(out.contains("USE"), "{out}");
+    }
+    for out in x3d_outputs(text, &resolved) {
+        assert!(!out.contains("NULL"), "{out}");
+    }
 }
 
 #[test]

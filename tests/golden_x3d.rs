@@ -42,6 +42,8 @@ fn x3d_fixtures_convert_as_expected() {
         let options = vrml_runtime::Options {
             loader: Some(&loader),
             location: &location,
+            // X3D content under a VRML97 header, read as `--allow-x3d` reads it.
+            allow_x3d: name.contains("x3d-content"),
             ..vrml_runtime::Options::default()
         };
         let resolved = match vrml_runtime::resolve(&document, &options) {

@@ -96,15 +96,17 @@ impl<'a> Resolver<'a, '_> {
             }
             // X3D-era files give an instance fields that the PROTO its URL names has and the
             // EXTERNPROTO does not declare (4.9 forbids it; Castle reads them).
-            None if matches!(self.scene.nodes[id.index()].kind, NodeKind::ExternProto(_)) => {
+            // (Without the switch, the error below says so.)
+            None if matches!(self.scene.nodes[id.index()].kind, NodeKind::ExternProto(_))
+                && self.options.allow_x3d =>
+            {
                 let what = format!(
                     "EXTERNPROTO `{type_name}` does not declare a field `{}` (4.9)",
                     name.text
                 );
-                if self.x3d(Code::UnknownField, scope.at(name.span()), &what) {
-                    let kept = self.kept(name, value, scope);
-                    self.scene.nodes[id.index()].extensions.push(kept);
-                }
+                self.x3d(Code::UnknownField, scope.at(name.span()), &what);
+                let kept = self.kept(name, value, scope);
+                self.scene.nodes[id.index()].extensions.push(kept);
             }
             None => {
                 let names = self.member_names(id, Dir::Value);
@@ -112,13 +114,16 @@ impl<'a> Resolver<'a, '_> {
                     crate::suggest::did_you_mean(name.text, names.iter().map(String::as_str));
                 let mut labels = Vec::new();
                 let mut what = type_name.to_string();
+                let mut x3d = "";
                 if let NodeKind::ExternProto(index) = self.scene.nodes[id.index()].kind {
                     what = format!("EXTERNPROTO `{type_name}`");
                     if let Some(at) = self.scene.extern_protos[index].location {
                         labels.push((at, "declared here".to_string()));
                     }
+                    x3d = " (X3D-era files give fields that the PROTO the URL names has: \
+                           --allow-x3d reads them with a warning)";
                 }
-                let message = format!("{what} has no field `{}`{hint}", name.text);
+                let message = format!("{what} has no field `{}`{hint}{x3d}", name.text);
                 self.error_with(Code::UnknownField, scope.at(name.span()), message, labels);
             }
         }

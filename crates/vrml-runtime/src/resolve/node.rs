@@ -140,11 +140,13 @@ impl<'a> Resolver<'a, '_> {
         // every ROUTE or IS that names the member.
         self.x3d_declaration(d, scope);
         if d.access == AccessKind::ExposedField {
-            self.x3d(
-                Code::Declaration,
-                scope.at(d.access_token.span()),
-                "a Script node cannot declare an exposedField (6.40)",
-            );
+            let what = match self.options.allow_x3d {
+                true => "a Script node cannot declare an exposedField (6.40)",
+                false => {
+                    "a Script node cannot declare an exposedField (6.40): declare a field, an eventIn or an eventOut"
+                }
+            };
+            self.x3d(Code::Declaration, scope.at(d.access_token.span()), what);
         }
         let ty = d.field_type;
         let name = d.name.text;
