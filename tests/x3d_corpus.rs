@@ -523,10 +523,15 @@ fn converted_corpus_loads_and_renders_the_same_in_castle_and_x_ite() {
     if !peers.xite {
         common::report("SKIPPED: X_ITE (../shared/peers/install.sh) is missing; X_ITE is not run");
     }
-    let all = files(&root);
-    // X3D_CORPUS=all: every file; X3D_CORPUS=a.wrl,b.wrl: those.
+    // X3D_CORPUS=all: every file; X3D_CORPUS=a.wrl,b.wrl: those. (Only the whole run lists
+    // the corpus: that resolves every file, a minute in a debug build.)
     let only = std::env::var("X3D_CORPUS").unwrap_or_default();
     let whole = !only.is_empty();
+    let all = if only == "all" {
+        files(&root)
+    } else {
+        Vec::new()
+    };
     let chosen: Vec<String> = if only == "all" {
         all.clone()
     } else if whole {
@@ -607,21 +612,20 @@ fn converted_corpus_loads_and_renders_the_same_in_castle_and_x_ite() {
         std::fs::write(&report, tsv).expect("report is writable");
     }
     common::report(&format!(
-        "x3d corpus: {} of {} valid files converted ({}), {} clean; renders: {same} same, {blank} both blank (of {} comparisons)",
+        "x3d corpus: {} files converted ({}), {} clean; renders: {same} same, {blank} both blank (of {} comparisons)",
         results.len(),
-        all.len(),
-        if whole { "all" } else { "sample" },
+        if only == "all" {
+            "all"
+        } else if whole {
+            "chosen"
+        } else {
+            "sample"
+        },
         results.len() - failures.len(),
         renders.len() + failures.iter().filter(|f| f.contains("render")).count(),
     ));
     let _ = std::fs::remove_dir_all(&mirror_root);
+    // (A sample file that is gone or no longer resolves is a failure, "does not resolve", not
+    // a smaller sample.)
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    // Every sample file is in the corpus and resolves (a sample file gone is a failure, not a
-    // smaller sample).
-    for path in SAMPLE {
-        assert!(
-            whole || all.iter().any(|p| p == path),
-            "{path}: not a valid corpus file that resolves"
-        );
-    }
 }
