@@ -496,9 +496,22 @@ fn check(root: &Path, rel: &str, dir: &Path, peers: &Peers) -> Outcome {
             }
         }
     }
+    // When Castle's VRML reader gives up on the original ("will skip the rest of the file": a
+    // construct it does not take, such as a PROFILE line or `LOD.level` in Titania's files),
+    // the original's picture shows only what came before: a different picture of the X3D,
+    // which Castle reads whole, says nothing about the conversion.
+    let original_cut = original_warnings
+        .as_ref()
+        .is_some_and(|w| w.iter().any(|w| w.contains("will skip the rest of")));
     let problems = std::mem::take(&mut outcome.problems);
     for problem in problems {
-        match known(rel, &problem) {
+        let why = known(rel, &problem).or_else(|| {
+            (original_cut && (problem.contains("render"))).then_some(
+                "Castle's VRML reader skips the rest of the original after a construct it does \
+                 not take; the X3D it reads whole",
+            )
+        });
+        match why {
             Some(why) => outcome.known.push(format!("{problem} (known: {why})")),
             None => outcome.problems.push(problem),
         }
