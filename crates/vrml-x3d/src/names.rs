@@ -104,6 +104,23 @@ fn strip_prefix_ignore_case<'u>(s: &'u str, prefix: &str) -> Option<&'u str> {
         .then(|| &s[prefix.len()..])
 }
 
+/// The type of field `field` of `node` for node types VRML97 does not have but X3D does, as far
+/// as VRML97-era files use them (X3D-era tools write metadata into VRML97 files): what lets the
+/// converter write their values as X3D readers expect (19775-1 7.4 Metadata nodes).
+pub fn x3d_field_type(node: &str, field: &str) -> Option<FieldType> {
+    let ty = match (node, field) {
+        (_, "name" | "reference") if node.starts_with("Metadata") => FieldType::SFString,
+        ("MetadataString", "value") => FieldType::MFString,
+        ("MetadataDouble", "value") => FieldType::MFDouble,
+        ("MetadataFloat", "value") => FieldType::MFFloat,
+        ("MetadataInteger", "value") => FieldType::MFInt32,
+        ("MetadataBoolean", "value") => FieldType::MFBool,
+        ("MetadataSet", "value") => FieldType::MFNode,
+        _ => return None,
+    };
+    Some(ty)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -142,21 +159,4 @@ mod tests {
         assert_eq!(default_container("MetadataString"), "metadata");
         assert_eq!(default_container("SomePrototype"), "children");
     }
-}
-
-/// The type of field `field` of `node` for node types VRML97 does not have but X3D does, as far
-/// as VRML97-era files use them (X3D-era tools write metadata into VRML97 files): what lets the
-/// converter write their values as X3D readers expect (19775-1 7.4 Metadata nodes).
-pub fn x3d_field_type(node: &str, field: &str) -> Option<FieldType> {
-    let ty = match (node, field) {
-        (_, "name" | "reference") if node.starts_with("Metadata") => FieldType::SFString,
-        ("MetadataString", "value") => FieldType::MFString,
-        ("MetadataDouble", "value") => FieldType::MFDouble,
-        ("MetadataFloat", "value") => FieldType::MFFloat,
-        ("MetadataInteger", "value") => FieldType::MFInt32,
-        ("MetadataBoolean", "value") => FieldType::MFBool,
-        ("MetadataSet", "value") => FieldType::MFNode,
-        _ => return None,
-    };
-    Some(ty)
 }
