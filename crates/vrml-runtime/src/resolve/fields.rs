@@ -120,8 +120,11 @@ impl<'a> Resolver<'a, '_> {
                     if let Some(at) = self.scene.extern_protos[index].location {
                         labels.push((at, "declared here".to_string()));
                     }
-                    x3d = " (X3D-era files give fields that the PROTO the URL names has: \
-                           --allow-x3d reads them with a warning)";
+                    // A near miss is a typo; otherwise it may be the X3D-era habit.
+                    if hint.is_empty() {
+                        x3d = " (X3D-era files give fields that the PROTO the URL names has: \
+                               --allow-x3d reads them with a warning)";
+                    }
                 }
                 let message = format!("{what} has no field `{}`{hint}{x3d}", name.text);
                 self.error_with(Code::UnknownField, scope.at(name.span()), message, labels);
