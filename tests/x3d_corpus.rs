@@ -97,6 +97,13 @@ const KNOWN: &[(&str, &str, &str)] = &[
          it, the XML does not load at all",
     ),
     (
+        "freewrl/tests/17.wrl",
+        "render exit 3 for the original",
+        "its EXTERNPROTOs name the file itself (`17.wrl#test`): Castle refuses that \
+         self-reference in the original (blank); from the X3D, another file, it loads the \
+         .wrl's PROTO and draws it",
+    ),
+    (
         "SelfReference.wrl",
         "Cycles in graph",
         "a Script field that USEs its own Script (as self-referential-script above)",
