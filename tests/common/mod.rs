@@ -224,6 +224,31 @@ pub fn resolve(
     String,
     Result<vrml_runtime::Resolved, vrml_runtime::ResolveError>,
 )> {
+    resolve_options(root, path, strict, false)
+}
+
+/// [`resolve`] with `allow_x3d` as given (not strict).
+#[allow(dead_code)]
+pub fn resolve_with(
+    root: &Path,
+    path: &str,
+    allow_x3d: bool,
+) -> Option<(
+    String,
+    Result<vrml_runtime::Resolved, vrml_runtime::ResolveError>,
+)> {
+    resolve_options(root, path, false, allow_x3d)
+}
+
+fn resolve_options(
+    root: &Path,
+    path: &str,
+    strict: bool,
+    allow_x3d: bool,
+) -> Option<(
+    String,
+    Result<vrml_runtime::Resolved, vrml_runtime::ResolveError>,
+)> {
     let raw = std::fs::read(root.join(path)).ok()?;
     let text = vrml_parser::decode(&raw, &vrml_parser::Options::default())
         .ok()?
@@ -234,6 +259,7 @@ pub fn resolve(
     let location = root.join(path).to_string_lossy().into_owned();
     let options = vrml_runtime::Options {
         strict,
+        allow_x3d,
         loader: Some(&loader),
         location: &location,
         ..vrml_runtime::Options::default()
@@ -241,3 +267,21 @@ pub fn resolve(
     let result = vrml_runtime::resolve(&document, &options);
     Some((text, result))
 }
+
+/// The corpus files that are X3D content under a VRML97 header which `--allow-x3d` reads
+/// (`tests/corpus_resolve.rs` lists them with what VRML97 says of each; three more there are
+/// not X3D constructs and stay errors: a USE of one PROTO default's DEF in another, and PROTO
+/// instances USEd inside their own field values).
+#[allow(dead_code)]
+pub const X3D_CONTENT: &[&str] = &[
+    "castle-engine+demo-models/shadow_volumes/fountain.wrl",
+    "castle-engine+demo-models/nurbs/errors/no_longer_supported_vrml97_amendment_nurbs/nurbs_curve_interpolators.wrl",
+    "create3000+titania/Library/Tests/PROTO/RandomSwitcher_proto.wrl",
+    "create3000+titania/Library/Tests/PROTO/References.wrl",
+    "create3000+titania/Library/Tests/PROTO/Particle/Particle.wrl",
+    "create3000+titania/Library/Tests/PROTO/Particle/particleEmmiter.wrl",
+    "create3000+titania/Library/Tests/Basic/SelfReference.wrl",
+    "create3000+titania/Library/Tests/Navigation/LOD.wrl",
+    "create3000+titania/Library/Tests/Scripting/UserDefinedFields.wrl",
+    "create3000+titania/Library/Tests/PROTO/GoldenSphereAnimation.wrl",
+];

@@ -82,6 +82,9 @@ struct Member<'s> {
 struct Def<'s> {
     type_name: &'s str,
     kind: NodeKind,
+    /// The SFInt32 eventIns (and exposedFields) its body declares (a Script's): a ROUTE from
+    /// `LOD.level_changed` to one of them means X3D's SFInt32 event, whose name stays.
+    int_inputs: Vec<&'s str>,
 }
 
 /// One scope: the file, or one prototype body (4.6.2, 4.8.4).
@@ -220,9 +223,24 @@ impl<'s> Convert<'s> {
                 _ => field,
             }
         };
+        // X3D's SFInt32 `LOD.level_changed` (what the resolver reads with `allow_x3d`) keeps its
+        // name; VRML97's MFNode one becomes `children_changed`.
+        let defs = self.frames.last().map(|f| &f.defs);
+        let x3d_level = route.from_field.text == "level_changed"
+            && defs
+                .and_then(|d| d.get(route.from_node.text))
+                .is_some_and(|d| d.type_name == "LOD")
+            && defs
+                .and_then(|d| d.get(route.to_node.text))
+                .is_some_and(|d| d.int_inputs.contains(&route.to_field.text));
+        let from_field = if x3d_level {
+            route.from_field.text
+        } else {
+            rename(self, route.from_node.text, route.from_field.text)
+        };
         Route {
             from_node: Cow::Borrowed(route.from_node.text),
-            from_field: Cow::Borrowed(rename(self, route.from_node.text, route.from_field.text)),
+            from_field: Cow::Borrowed(from_field),
             to_node: Cow::Borrowed(route.to_node.text),
             to_field: Cow::Borrowed(rename(self, route.to_node.text, route.to_field.text)),
         }
@@ -299,7 +317,7 @@ impl<'s> Convert<'s> {
                 // is in the scope of its node.
                 let outer = interface.then(|| std::mem::take(&mut self.frame().defs));
                 let mut inner = Vec::new();
-                let value = self.value(decl.field_type, value, &mut inner);
+                let value = self.value(Some(decl.field_type), value, &mut inner);
                 if let Some(defs) = outer {
                     self.frame().defs = defs;
                 }
@@ -337,6 +355,7 @@ impl<'s> Convert<'s> {
                     Def {
                         type_name: "Group",
                         kind: NodeKind::Builtin,
+                        int_inputs: Vec::new(),
                     }
                 });
                 NodeRef::Use {
@@ -350,11 +369,28 @@ impl<'s> Convert<'s> {
                 self.comments_into(name.pre, comments, |c| c);
                 // 4.6.2: the name is in scope inside its own node already.
                 let kind = self.kind(node.type_name());
+                let int_inputs = node
+                    .body
+                    .iter()
+                    .filter_map(|e| match e {
+                        syntax::BodyElement::Declaration(d)
+                            if d.field_type == FieldType::SFInt32
+                                && matches!(
+                                    d.access,
+                                    AccessKind::EventIn | AccessKind::ExposedField
+                                ) =>
+                        {
+                            Some(d.name.text)
+                        }
+                        _ => None,
+                    })
+                    .collect();
                 self.frame().defs.insert(
                     name.text,
                     Def {
                         type_name: node.type_name(),
                         kind,
+                        int_inputs,
                     },
                 );
                 let node = stacker::maybe_grow(64 * 1024, 1024 * 1024, || {
@@ -400,7 +436,7 @@ impl<'s> Convert<'s> {
             .body
             .iter()
             .filter_map(|e| match e {
-                syntax::BodyElement::Declaration(d) => Some((d.name.text, d.field_type)),
+                syntax::BodyElement::Declaration(d) => Some((d.name.text, Some(d.field_type))),
                 _ => None,
             })
             .collect();
@@ -458,7 +494,7 @@ impl<'s> Convert<'s> {
         match element {
             syntax::BodyElement::Field { name, value } => {
                 self.comments_into(name.pre, items, Item::Comment);
-                let (field_type, script_url) = field_type(ty, declared, name.text);
+                let (field_type, script_url) = field_type(ty, type_name, declared, name.text);
                 let x3d_name = match ty {
                     Type::Builtin(_) => names::field(type_name, name.text),
                     _ => name.text,
@@ -558,6 +594,19 @@ impl<'s> Convert<'s> {
                 Some(Value::Node(Some(self.node_statement(statement, comments))))
             }
             (FieldType::MFNode, V::Null(_)) => Some(Value::Nodes(Vec::new())),
+            (FieldType::MFBool, V::Bool(t)) => Some(Value::Bools(vec![t.text == "TRUE"])),
+            (FieldType::MFBool, V::List(list)) => {
+                let bools: Option<Vec<bool>> = list
+                    .items
+                    .iter()
+                    .map(|item| match item {
+                        V::Bool(t) => Some(t.text == "TRUE"),
+                        _ => None,
+                    })
+                    .collect();
+                self.list_comments(list, comments);
+                bools.map(Value::Bools)
+            }
             (FieldType::MFNode, V::Node(statement)) => {
                 Some(Value::Nodes(vec![self.node_statement(statement, comments)]))
             }
@@ -567,6 +616,13 @@ impl<'s> Convert<'s> {
                 for item in &list.items {
                     match item {
                         V::Node(statement) => nodes.push(self.node_statement(statement, comments)),
+                        // X3D-era writers put NULL in MFNode lists (read with `allow_x3d`); a
+                        // list of nodes holds nodes only, so it is left out, as the resolver
+                        // leaves it out.
+                        V::Null(t) => {
+                            let message = "NULL in an MFNode list: left out".to_string();
+                            self.warn(Code::BadValue, t, message);
+                        }
                         _ => ok = false,
                     }
                 }
@@ -709,7 +765,7 @@ impl<'s> Convert<'s> {
 fn member<'s>(decl: &syntax::Declaration<'s>) -> Member<'s> {
     Member {
         access: decl.access,
-        ty: decl.field_type,
+        ty: Some(decl.field_type),
         name: decl.name.text,
         script_url: false,
     }
@@ -719,6 +775,7 @@ fn member<'s>(decl: &syntax::Declaration<'s>) -> Member<'s> {
 /// whether its strings are Script urls (an instance's field IS-connected to one).
 fn field_type(
     ty: &Type<'_>,
+    type_name: &str,
     declared: &[(&str, Option<FieldType>)],
     name: &str,
 ) -> (Option<FieldType>, bool) {
@@ -742,7 +799,9 @@ fn field_type(
             Some(m) => (m.ty, m.script_url),
             None => (None, false),
         },
-        Type::Unknown => (None, false),
+        // Not VRML97, but maybe an X3D node whose values X3D readers type (an MFString
+        // must then be quoted in XML).
+        Type::Unknown => (names::x3d_field_type(type_name, name), false),
     }
 }
 
@@ -750,6 +809,7 @@ fn is_numeric(ty: FieldType) -> bool {
     !matches!(
         ty,
         FieldType::SFBool
+            | FieldType::MFBool
             | FieldType::SFString
             | FieldType::MFString
             | FieldType::SFNode
@@ -763,6 +823,8 @@ fn arity(ty: FieldType) -> usize {
         FieldType::SFVec2f | FieldType::MFVec2f => 2,
         FieldType::SFColor | FieldType::MFColor | FieldType::SFVec3f | FieldType::MFVec3f => 3,
         FieldType::SFRotation | FieldType::MFRotation => 4,
+        // X3D types (`allow_x3d`); an MFImage's elements vary, so no commas inside it.
+        ty if ty.is_x3d() => ty.x3d_arity().max(1),
         _ => 1,
     }
 }

@@ -94,19 +94,39 @@ impl<'a> Resolver<'a, '_> {
                 let kept = self.kept(name, value, scope);
                 self.scene.nodes[id.index()].extensions.push(kept);
             }
+            // X3D-era files give an instance fields that the PROTO its URL names has and the
+            // EXTERNPROTO does not declare (4.9 forbids it; Castle reads them).
+            // (Without the switch, the error below says so.)
+            None if matches!(self.scene.nodes[id.index()].kind, NodeKind::ExternProto(_))
+                && self.options.allow_x3d =>
+            {
+                let what = format!(
+                    "EXTERNPROTO `{type_name}` does not declare a field `{}` (4.9)",
+                    name.text
+                );
+                self.x3d(Code::UnknownField, scope.at(name.span()), &what);
+                let kept = self.kept(name, value, scope);
+                self.scene.nodes[id.index()].extensions.push(kept);
+            }
             None => {
                 let names = self.member_names(id, Dir::Value);
                 let hint =
                     crate::suggest::did_you_mean(name.text, names.iter().map(String::as_str));
                 let mut labels = Vec::new();
                 let mut what = type_name.to_string();
+                let mut x3d = "";
                 if let NodeKind::ExternProto(index) = self.scene.nodes[id.index()].kind {
                     what = format!("EXTERNPROTO `{type_name}`");
                     if let Some(at) = self.scene.extern_protos[index].location {
                         labels.push((at, "declared here".to_string()));
                     }
+                    // A near miss is a typo; otherwise it may be the X3D-era habit.
+                    if hint.is_empty() {
+                        x3d = " (X3D-era files give fields that the PROTO the URL names has: \
+                               --allow-x3d reads them with a warning)";
+                    }
                 }
-                let message = format!("{what} has no field `{}`{hint}", name.text);
+                let message = format!("{what} has no field `{}`{hint}{x3d}", name.text);
                 self.error_with(Code::UnknownField, scope.at(name.span()), message, labels);
             }
         }
@@ -161,10 +181,16 @@ impl<'a> Resolver<'a, '_> {
                 }
                 other => {
                     let found = describe(other);
+                    let hint = match other {
+                        Value::Null(_) if ty == FieldType::MFNode => {
+                            " (X3D content: --allow-x3d reads it with a warning)"
+                        }
+                        _ => "",
+                    };
                     r.error(
                         Code::BadValue,
                         scope.at(other.first().span()),
-                        format!("expected {ty} (a node), found {found}"),
+                        format!("expected {ty} (a node), found {found}{hint}"),
                     );
                     Err(())
                 }
@@ -181,6 +207,16 @@ impl<'a> Resolver<'a, '_> {
             (FieldType::MFNode, Value::List(list)) => {
                 let mut ids = Vec::with_capacity(list.items.len());
                 for item in &list.items {
+                    // X3D-era writers (Titania) put NULL in MFNode lists; a list of nodes holds
+                    // nodes only (5.7), so with the switch the NULL is left out.
+                    if let Value::Null(t) = item {
+                        let what =
+                            "NULL in an MFNode list, which holds nodes only (5.7); it is left out";
+                        if self.options.allow_x3d {
+                            self.x3d(Code::BadValue, scope.at(t.span()), what);
+                            continue;
+                        }
+                    }
                     if let Ok(Some(id)) = one(self, item, scope) {
                         ids.push(id);
                     }

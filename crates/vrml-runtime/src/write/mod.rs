@@ -170,6 +170,12 @@ pub fn write_to(
         out.push_str(&route.to_field);
         out.push('\n');
     }
+    for statement in &scene.x3d {
+        if let Some(line) = statement.classic(|id| plan.name(id)) {
+            out.push_str(&line);
+            out.push('\n');
+        }
+    }
     sink.write_all(out.as_bytes())
 }
 

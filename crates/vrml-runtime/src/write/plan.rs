@@ -139,6 +139,12 @@ impl<'a> Plan<'a> {
                 }
             }
         }
+        // The nodes kept X3D statements name (allow_x3d) need their names, as routed ones do.
+        for id in scene.x3d.iter().flat_map(|x| x.nodes()) {
+            if valid(id) {
+                routed[id.index()] = true;
+            }
+        }
         let uses = first_uses(&order[hidden_from..], &mut declared);
         plan.extern_before.push(uses);
         if !choice.is_empty() {
