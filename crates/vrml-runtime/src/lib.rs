@@ -141,9 +141,9 @@ pub struct Options<'a> {
     /// spawns no thread at all, for embedders that own their threads). Only big arrays use a
     /// second one: typing converts a number run of over 1 MiB in two halves, and
     /// [`write`](write()) formats big arrays in chunks on two threads ([`WriteOptions::threads`],
-    /// the same setting). More than 2 is taken as 2. A worker that panics is a bug of this
-    /// crate: its panic is raised again on the calling thread, never turned into a short or
-    /// empty value.
+    /// the same setting). More than 2 is taken as 2. A worker that panics (a bug of this
+    /// crate) makes the field an error that says so, and [`write_to`] an I/O error; never a
+    /// short or empty value or a file with a chunk missing.
     pub threads: usize,
     /// Read X3D content in a VRML97 file with a warning instead of an error (default false:
     /// VRML97 and OpenVRML's bad suite reject it, and each error names the switch):

@@ -452,10 +452,17 @@ fn run<T: Send>(
             let mut values = Vec::new();
             numbers::read(second, parse, |v| values.push(v)).map(|_| values)
         }
-        // The conversion of a half panicked: that is a bug of this crate, not of the file, so
-        // it is raised again here with its own message, deliberately, rather than turned into
-        // a wrong value or an error that blames the file.
-        Some(Err(panic)) => std::panic::resume_unwind(panic),
+        // The conversion of a half panicked: a bug of this crate, not of the file. It becomes
+        // an error that says so, never a value with numbers missing.
+        Some(Err(_)) => {
+            return Err(TypeError::new(
+                format!(
+                    "internal error: the thread converting the second half of this {} value panicked (a bug of vrml-runtime, not of the file)",
+                    ty.name()
+                ),
+                token.span(),
+            ));
+        }
     };
     let b = b.map_err(|at| error(mid + at))?;
     let total = count + b.len();
@@ -1495,5 +1502,31 @@ mod parallel_tests {
         let both = crate::resolve(&document, &two).unwrap();
         assert!(crate::workers::spawned() > before);
         assert_eq!(crate::write(&both.scene, &Default::default()), text);
+    }
+
+    /// A worker that panics while converting half of a big run: the field is an error that
+    /// says so, never a value with numbers missing.
+    #[test]
+    fn a_panicking_worker_is_an_error() {
+        let line = "0.125 -1.5 3, 4 5e-1 6,\n";
+        let points = line.repeat(2 * PARALLEL_MIN / line.len());
+        let source = format!(
+            "#VRML V2.0 utf8\nShape {{ geometry PointSet {{ coord Coordinate {{ point [ {points} ] }} }} }}\n"
+        );
+        let document = vrml_parser::parse(&source).unwrap();
+        let two = crate::Options {
+            threads: 2,
+            ..Default::default()
+        };
+        crate::workers::PANIC.with(|p| p.set(true));
+        let result = crate::resolve(&document, &two);
+        crate::workers::PANIC.with(|p| p.set(false));
+        let errors = result.expect_err("the panic is an error").errors;
+        assert!(
+            errors
+                .iter()
+                .any(|e| e.message.contains("internal error") && e.message.contains("panicked")),
+            "{errors:?}"
+        );
     }
 }

@@ -41,23 +41,28 @@ impl Printer<'_, '_> {
         self.out.push('[');
         let two = crate::workers::threads(self.plan.threads) > 1;
         for pair in chunks.chunks(if two { 2 } else { 1 }) {
-            let texts: Vec<String> = std::thread::scope(|s| {
+            let texts: Option<Vec<String>> = std::thread::scope(|s| {
                 let later = pair
                     .get(1)
                     .and_then(|f| crate::workers::spawn(s, "wrl-write", f).map(|h| (f, h)));
                 let mut texts = vec![pair[0]()];
                 match later {
-                    Some((_, later)) => match later.join() {
-                        Ok(text) => texts.push(text),
-                        // Formatting numbers panicked: a bug of this crate. It is raised again
-                        // here, deliberately, so that no output is ever missing a chunk.
-                        Err(panic) => std::panic::resume_unwind(panic),
-                    },
+                    Some((_, later)) => texts.push(later.join().ok()?),
                     // No thread could be made: format the chunk here.
                     None => texts.extend(pair.get(1).map(|f| f())),
                 }
-                texts
+                Some(texts)
             });
+            // Formatting numbers panicked on the worker (a bug of this crate): the write fails
+            // with an error that says so, rather than give a file with a chunk missing.
+            let Some(texts) = texts else {
+                self.failed.get_or_insert_with(|| {
+                    std::io::Error::other(
+                        "a worker thread formatting a big array panicked (a bug of vrml-runtime); nothing more is written",
+                    )
+                });
+                return true;
+            };
             for text in texts {
                 self.out.push_str(&text);
                 if self.out.len() >= FLUSH_AT {

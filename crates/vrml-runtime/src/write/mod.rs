@@ -105,8 +105,12 @@ pub struct WriteOptions {
 /// as the largest finite value and `0`.
 pub fn write(scene: &Scene, options: &WriteOptions) -> String {
     let mut bytes = Vec::new();
-    // Writing into a Vec cannot fail, and the printer writes only str pieces.
-    let _ = write_to(scene, options, &mut bytes);
+    // Writing into a Vec fails only when a worker thread panicked, a bug of this crate: with
+    // no error in this signature, that panic goes on here rather than give text with a part
+    // missing ([`write_to`] returns it as an error). The printer writes only str pieces.
+    if let Err(e) = write_to(scene, options, &mut bytes) {
+        panic!("vrml_runtime::write: {e}");
+    }
     String::from_utf8(bytes).unwrap_or_default()
 }
 

@@ -1123,3 +1123,35 @@ fn write_big_arrays_the_same_with_one_thread_and_spawn_none() {
     assert_eq!(write(&s, &WriteOptions::default()), alone);
     assert!(alone.contains("\n  coordIndex [\n    0 1 2 -1\n    3 4 5 -1\n"));
 }
+
+/// A worker that panics while formatting a chunk of a big array: `write_to` fails with an error
+/// that says so, and never gives a file with the chunk missing.
+#[test]
+fn a_panicking_chunk_worker_fails_the_write() {
+    let mut s = Scene::default();
+    let n = 3 * super::chunks::CHUNK + 17;
+    let points: Vec<[f32; 3]> = (0..n).map(|i| [i as f32, 0.5, 2.0]).collect();
+    let coord = add(
+        &mut s,
+        "Coordinate",
+        None,
+        vec![("point", FieldValue::MFVec3f(points))],
+    );
+    let set = add(
+        &mut s,
+        "PointSet",
+        None,
+        vec![("coord", FieldValue::SFNode(Some(coord)))],
+    );
+    s.roots.push(set);
+    let two = WriteOptions {
+        threads: 2,
+        ..WriteOptions::default()
+    };
+    crate::workers::PANIC.with(|p| p.set(true));
+    let mut out = Vec::new();
+    let result = super::write_to(&s, &two, &mut out);
+    crate::workers::PANIC.with(|p| p.set(false));
+    let e = result.expect_err("the panic fails the write");
+    assert!(e.to_string().contains("panicked"), "{e}");
+}
