@@ -133,15 +133,6 @@ pub(crate) fn path_name(scene: &Scene, path: &[NodeId]) -> Option<String> {
     (!names.is_empty()).then(|| names.join("/"))
 }
 
-/// The name of a node for messages: its type and DEF name (`Shape "Hull"`).
-pub(crate) fn node_name(scene: &Scene, id: NodeId) -> String {
-    let node = scene.node(id);
-    match node.def_name() {
-        Some(def) => format!("{} \"{def}\"", node.type_name()),
-        None => node.type_name().to_string(),
-    }
-}
-
 impl Report {
     /// Warn about `node` (found at `path`, whose nearest node with a place in a file is pointed
     /// at when `node` has none, as for a native's geometry).
@@ -161,7 +152,7 @@ impl Report {
         self.warnings.push(Diagnostic {
             severity: Severity::Warning,
             code,
-            message: format!("{}: {message}", node_name(scene, node)),
+            message: format!("{}: {message}", scene.node(node).label()),
             location,
             labels: Vec::new(),
         });

@@ -40,10 +40,7 @@ impl Job<'_> {
     pub fn too_many(&self, count: usize) -> Error {
         let node = self.scene.node(self.id);
         Error::TooManyPrimitives {
-            node: match node.def_name() {
-                Some(def) => format!("{} \"{def}\"", node.type_name()),
-                None => node.type_name().to_string(),
-            },
+            node: node.label(),
             location: node.location().or(self.report.fallback),
             count,
             limit: self.options.max_primitives,

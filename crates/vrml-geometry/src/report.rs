@@ -18,10 +18,7 @@ impl Report {
     /// Warn about field `field` of node `id`.
     pub fn warn(&mut self, scene: &Scene, id: NodeId, field: &str, message: impl Display) {
         let node = scene.node(id);
-        let name = match node.def_name() {
-            Some(def) => format!("{} \"{def}\"", node.type_name()),
-            None => node.type_name().to_string(),
-        };
+        let name = node.label();
         let message = if field.is_empty() {
             format!("{name}: {message}")
         } else {

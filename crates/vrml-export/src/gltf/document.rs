@@ -81,10 +81,7 @@ impl<'a> Builder<'a> {
     /// Warn about field `field` of node `id` (`Type "DEF": field: message`, at the node).
     pub fn warn(&mut self, id: NodeId, field: &str, code: Code, message: impl Display) {
         let node = self.scene.node(id);
-        let name = match node.def_name() {
-            Some(def) => format!("{} \"{def}\"", node.type_name()),
-            None => node.type_name().to_string(),
-        };
+        let name = node.label();
         let message = if field.is_empty() {
             format!("{name}: {message}")
         } else {

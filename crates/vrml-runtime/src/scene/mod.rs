@@ -277,6 +277,21 @@ impl Node {
         self.name.as_deref()
     }
 
+    /// The node as messages name it: its type and DEF name (`Shape "Hull"`), or its type alone.
+    ///
+    /// ```
+    /// let document = vrml_parser::parse("#VRML V2.0 utf8\nDEF Hull Shape {} Group {}").unwrap();
+    /// let scene = vrml_runtime::resolve(&document, &Default::default()).unwrap().scene;
+    /// let [hull, group] = [0, 1].map(|i| scene.node(scene.roots()[i]).label());
+    /// assert_eq!((hull.as_str(), group.as_str()), ("Shape \"Hull\"", "Group"));
+    /// ```
+    pub fn label(&self) -> String {
+        match self.def_name() {
+            Some(def) => format!("{} \"{def}\"", self.type_name()),
+            None => self.type_name().to_string(),
+        }
+    }
+
     /// What the node is: built-in, Script, unloaded EXTERNPROTO instance, unknown type.
     pub fn kind(&self) -> &NodeKind {
         &self.kind
