@@ -114,23 +114,7 @@ impl<'a> Builder<'a> {
         target: json::buffer::Target,
         bounds: Option<([f32; 3], [f32; 3])>,
     ) -> Result<json::Index<json::Accessor>, Error> {
-        let (offset, len) = self.layout.push(data);
-        if self.layout.len > super::MAX_BUFFER {
-            return Err(Error::TooBig(format!(
-                "the glTF buffer would pass {} bytes, the most a .glb can hold",
-                super::MAX_BUFFER
-            )));
-        }
-        let view = self.root.push(json::buffer::View {
-            buffer: json::Index::new(0),
-            byte_length: len.into(),
-            byte_offset: (offset > 0).then_some(offset.into()),
-            byte_stride: None,
-            name: None,
-            target: Some(Valid(target)),
-            extensions: None,
-            extras: Default::default(),
-        });
+        let view = self.buffer_view(data, Some(target))?;
         Ok(self.root.push(json::Accessor {
             buffer_view: Some(view),
             byte_offset: None,
@@ -144,6 +128,32 @@ impl<'a> Builder<'a> {
             name: None,
             normalized: false,
             sparse: None,
+        }))
+    }
+
+    /// Put `data` in the buffer behind a bufferView (with `target` for vertex and index data,
+    /// none for images); [`Error::TooBig`] once the buffer passes what a .glb can hold.
+    pub fn buffer_view(
+        &mut self,
+        data: Data<'a>,
+        target: Option<json::buffer::Target>,
+    ) -> Result<json::Index<json::buffer::View>, Error> {
+        let (offset, len) = self.layout.push(data);
+        if self.layout.len > super::MAX_BUFFER {
+            return Err(Error::TooBig(format!(
+                "the glTF buffer would pass {} bytes, the most a .glb can hold",
+                super::MAX_BUFFER
+            )));
+        }
+        Ok(self.root.push(json::buffer::View {
+            buffer: json::Index::new(0),
+            byte_length: len.into(),
+            byte_offset: (offset > 0).then_some(offset.into()),
+            byte_stride: None,
+            name: None,
+            target: target.map(Valid),
+            extensions: None,
+            extras: Default::default(),
         }))
     }
 }

@@ -149,21 +149,10 @@ impl Builder<'_> {
             }
         };
         let made = image.and_then(|image| {
-            let len = image.bytes.len();
-            let (offset, _) = self.layout.push(super::buffer::Data::Bytes(image.bytes));
-            if self.layout.len > super::MAX_BUFFER {
-                return None;
-            }
-            let view = self.root.push(json::buffer::View {
-                buffer: json::Index::new(0),
-                byte_length: len.into(),
-                byte_offset: (offset > 0).then_some(offset.into()),
-                byte_stride: None,
-                name: None,
-                target: None,
-                extensions: None,
-                extras: Default::default(),
-            });
+            // Past the size a .glb can hold, the conversion fails as a whole (mod.rs).
+            let view = self
+                .buffer_view(super::buffer::Data::Bytes(image.bytes), None)
+                .ok()?;
             let source = self.root.push(json::Image {
                 buffer_view: Some(view),
                 mime_type: Some(json::image::MimeType(image.mime.to_string())),
