@@ -290,7 +290,7 @@ fn encoded(bytes: Vec<u8>, max_pixels: u64) -> Result<Encoded, String> {
             mime: "image/jpeg",
         })
     } else if bytes.starts_with(b"GIF8") {
-        gif_as_png(&bytes, max_pixels, check)
+        gif_as_png(&bytes, check)
     } else {
         Err("not a PNG, JPEG or GIF image".into())
     }
@@ -333,7 +333,6 @@ fn jpeg_frame(bytes: &[u8]) -> Option<(u8, u16, u16)> {
 
 fn gif_as_png(
     bytes: &[u8],
-    _max_pixels: u64,
     check: impl Fn(u64, u64) -> Result<(), String>,
 ) -> Result<Encoded, String> {
     let mut options = gif::DecodeOptions::new();
