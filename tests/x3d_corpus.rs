@@ -424,7 +424,10 @@ fn check(root: &Path, rel: &str, dir: &Path, peers: &Peers) -> Outcome {
         .then(|| render(peers, &original, &original_png))
         .flatten();
     for (encoding, ext) in [(Encoding::Xml, "x3d"), (Encoding::Classic, "x3dv")] {
-        let out = dir.join(format!("{stem}.{ext}"));
+        // Not `{stem}.{ext}`: a sibling may refer to that name. Titania's
+        // GoldenSpheresProto.wrl inlines "GoldenSphereAnimation.x3dv", which the corpus
+        // lacks, and would find the conversion of GoldenSphereAnimation.wrl there instead.
+        let out = dir.join(format!("{stem}.converted.{ext}"));
         let written = vrml_x3d::write(&converted.x3d, encoding);
         if encoding == Encoding::Xml {
             let options = roxmltree::ParsingOptions {

@@ -48,12 +48,13 @@
 //! * Billboard does not turn toward a viewer; LOD picks level 0 unless [`Options::viewer`]
 //!   is set.
 //! * Texture images are not read: ImageTexture and MovieTexture give their URLs.
-//! * Threads: a large IndexedFaceSet's face normals, the lists of faces around its points and
-//!   the per-point smoothing decisions are split across the cores (at most 8); the output is
-//!   the same bit for bit on any number of threads. The pass that turns corners into vertices
-//!   and triangles (welding in first-use order) is one thread, about as costly as the face
-//!   lists and the smoothing choice together: a 2 M-triangle smooth IndexedFaceSet still costs
-//!   more than its own parsing and resolving (README, Geometry).
+//! * Threads: a large IndexedFaceSet's face normals are split across the cores (at most 8),
+//!   and so are the triangles of the usual big mesh (triangles, smoothed, no colours or
+//!   texture coordinates: each point is then one vertex, in point order); the output is the
+//!   same bit for bit on any number of threads. The smoothing passes and the pass that turns
+//!   other meshes' corners into vertices and triangles (welding in first-use order) are one
+//!   thread: a 2 M-triangle smooth IndexedFaceSet still costs about as much as its own
+//!   parsing and resolving (README, Geometry).
 
 #![forbid(unsafe_code)]
 

@@ -126,7 +126,10 @@ pub fn run(args: &Args) -> Outcome {
         if inlined.iter().any(|d| d.is_error()) {
             return Outcome::Errors;
         }
-        return write_mesh(args, mesh, &mut input, &options, &resolved, &mut reporter);
+        let outcome = write_mesh(args, mesh, &mut input, &options, &resolved, &mut reporter);
+        // Nor the scene (see `write_mesh`).
+        std::mem::forget(resolved);
+        return outcome;
     }
     let x3d_options = vrml_x3d::Options::default();
     // The conversion as written reads the syntax tree, not the resolved scene: it runs beside
@@ -248,8 +251,15 @@ fn write_mesh(
             Err(e) => Err(std::io::Error::other(e.to_string())),
         }
     });
-    drop(tessellation);
     warnings.append(&mut report.warnings);
+    // The process ends next: a big scene's meshes are not worth freeing piece by piece (as
+    // `check` leaves its scene), unless warnings are to be shown, which may read the input
+    // again.
+    if warnings.is_empty() {
+        std::mem::forget(tessellation);
+    } else {
+        drop(tessellation);
+    }
     show(reporter, &warnings);
     if let Err(outcome) = written {
         return outcome;

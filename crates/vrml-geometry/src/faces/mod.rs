@@ -10,6 +10,7 @@
 //! arrays of one word per corner.
 
 mod smooth;
+mod smooth_triangles;
 mod triangulate;
 pub(crate) mod weld;
 
@@ -219,16 +220,6 @@ pub(crate) struct Kept<'a> {
 }
 
 impl<'a> Kept<'a> {
-    /// The faces of `run` alone (face numbers from 0 at its first face).
-    pub fn run(&self, run: &Run) -> Kept<'a> {
-        Kept {
-            points: self.points,
-            index: &self.index[run.start..run.end],
-            face_normals: &self.face_normals[run.first_face..run.first_face + run.faces],
-            clean: self.clean,
-        }
-    }
-
     /// `visit(f, corners)` for every kept face, `corners` being positions in coordIndex.
     #[inline]
     pub fn each(&self, ks: &mut Vec<u32>, mut visit: impl FnMut(usize, &[u32])) {
@@ -386,6 +377,22 @@ fn build(
     let smoothing = Smoothing::wanted(p).then(|| Smoothing::new(p, &kept, limits.smoothing_work));
 
     let box_axes = box_mapping(lo, hi);
+    let plain = p.color.is_none() && matches!(p.tex_coord, TexCoord::None);
+    if plain
+        && let Some(s) = &smoothing
+        && smooth_triangles::applies(index, faces, triangles, clean, s)
+    {
+        let s = smoothing.expect("smoothing");
+        let built = smooth_triangles::build(
+            points,
+            index,
+            p.ccw,
+            &face_normals,
+            s,
+            &mut problems.smoothing,
+        );
+        return Ok(built);
+    }
 
     // Pass 3: corners to vertices, faces to triangles.
     let mut weld = Weld::new(
@@ -399,7 +406,6 @@ fn build(
     let mut work = smoothing.as_ref().map_or(0, |s| s.work_left);
     // Without colours and texture coordinates, a point whose corners share one normal has one
     // vertex.
-    let plain = p.color.is_none() && matches!(p.tex_coord, TexCoord::None);
     kept.each(&mut ks, |f, ks| {
         let n_f = Vec3::from(face_normals[f]);
         if let (true, 3, Some(s)) = (plain, ks.len(), &smoothing) {
@@ -411,8 +417,7 @@ fn build(
                 *slot = match s.shared(v) {
                     Some(n) => weld.only(v, points[v], n),
                     None => {
-                        let n =
-                            s.normal(v, f, n_f, &face_normals, &mut work, &mut problems.smoothing);
+                        let n = s.normal(v, f, n_f, &mut work, &mut problems.smoothing);
                         weld.vertex(v, points[v], n.into(), None, None)
                     }
                 };
@@ -432,9 +437,7 @@ fn build(
             }
             let normal = match (&p.normal, &smoothing) {
                 (Some(b), _) => given_normal(b, f, k, original, n_f, problems),
-                (None, Some(s)) => {
-                    s.normal(v, f, n_f, &face_normals, &mut work, &mut problems.smoothing)
-                }
+                (None, Some(s)) => s.normal(v, f, n_f, &mut work, &mut problems.smoothing),
                 (None, None) => n_f,
             };
             // Table 4.5: white where there is no usable colour.

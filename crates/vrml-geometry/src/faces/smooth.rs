@@ -2,48 +2,54 @@
 //! the faces g around vertex v whose angle to f is less than creaseAngle (f itself always
 //! included), normalised. Vertex identity is the coordIndex value, never the position.
 //!
-//! Cost: where all the faces around a vertex lie within half the crease angle of their mean,
-//! every pair is closer than the crease angle (triangle inequality on the sphere), so every
-//! corner there takes the mean, and it is the usual case on smooth surfaces. The other vertices
-//! (on creases) have their corners compare pairs, within a work limit; beyond it a corner keeps
-//! its face normal and is counted.
+//! Cost: on smooth surfaces every pair of faces around a vertex is closer than the crease
+//! angle, so every corner there sums all of them: the point's mean, which one pass over the
+//! corners accumulates (in face order) without listing any point's faces. Where all the faces
+//! lie within half the crease angle of the mean, every pair is closer than the crease angle
+//! (triangle inequality on the sphere), which a second pass tells. Only the few other points
+//! list their faces (with their normals, read together) and compare every pair; those with a
+//! pair beyond the crease angle (real creases) keep their list, and their corners compare
+//! pairs when they are built. The pair comparisons are within a work limit; beyond it a
+//! corner keeps its face normal and is counted.
 //!
-//! The faces around each point are listed once (two passes over the corners: count, then
-//! fill, in face order); everything after that is per point, so it is split across threads
-//! by ranges of points, and each point's sums are made in face order whatever the split: the
-//! same bits on any number of threads.
+//! The passes run on one thread, in face order, and touch a few words per point: the faces
+//! around every point are never listed (for a 2 M-triangle mesh that list alone was 24 MB, and
+//! building it cost more than these passes).
 
 use super::{Count, Kept, Polygons};
 use glam::Vec3;
-use std::sync::atomic::{AtomicU32, Ordering};
 
 pub(crate) struct Smoothing {
     /// cos(creaseAngle).
     cos: f32,
-    /// Per point: the mean of its faces' normals, or its row of faces.
-    per_point: Vec<PointNormal>,
+    /// Per point: the normal all its corners take (zero for a point no kept face uses, or
+    /// whose corners compare pairs).
+    means: Vec<[f32; 3]>,
+    /// Per point: `NONE`, or the row of faces its corners compare.
+    rows: Vec<u32>,
     /// Faces of row r (the points whose corners compare pairs):
-    /// `faces[offsets[r]..offsets[r + 1]]`, in face order.
+    /// `faces[offsets[r]..offsets[r + 1]]`, in face order, with their normals (read together,
+    /// and far apart in the face normals).
     offsets: Vec<u32>,
-    faces: Vec<u32>,
+    faces: Vec<Around>,
+    /// Points no kept face uses.
+    pub unused: usize,
     /// Pair comparisons still allowed.
     pub work_left: usize,
 }
 
-/// Per point: the normal all its corners take, or (zero) the row of faces its corners
-/// compare.
-#[derive(Clone, Copy)]
-struct PointNormal {
-    mean: [f32; 3],
-    row: u32,
+/// A face around a point, with its normal.
+#[derive(Clone, Copy, Default)]
+pub(crate) struct Around {
+    pub face: u32,
+    pub normal: [f32; 3],
 }
 
+/// The corners of the point share its mean.
 const NONE: u32 = u32::MAX;
-/// A point whose corners compare pairs, before its row is numbered.
-const ROW: u32 = u32::MAX - 1;
-
-/// Below this many points, the per-point work stays on the calling thread.
-const PARALLEL_MIN: usize = 1 << 15;
+/// While deciding, `rows` holds the point's number of corners, with this bit when its faces
+/// must be listed and compared in pairs.
+const PAIRS: u32 = 1 << 31;
 
 impl Smoothing {
     /// Whether `p` smooths at all (creaseAngle > 0; 0 is flat: every corner its face normal).
@@ -51,130 +57,120 @@ impl Smoothing {
         p.normal.is_none() && p.crease_angle > 0.0
     }
 
-    /// Smoothing of the kept faces: the faces around every point, then per point its mean or
-    /// the mark that its corners compare pairs.
+    /// Smoothing of the kept faces: per point its mean, or the row of faces its corners
+    /// compare.
     pub fn new(p: &Polygons, kept: &Kept, work: usize) -> Smoothing {
-        let threads = (
-            super::threads_for(kept.index.len()),
-            if kept.points < PARALLEL_MIN {
-                1
-            } else {
-                super::cores()
-            },
-        );
-        Smoothing::new_on(threads, p, kept, work)
-    }
+        let half_cos = (p.crease_angle * 0.5).cos();
+        // At or beyond π every pair is smoothed.
+        let all = p.crease_angle >= std::f32::consts::PI;
+        let normal = |f: usize| Vec3::from(kept.face_normals[f]);
+        let mut buf = Vec::new();
 
-    /// [`Smoothing::new`] with (runs of faces, runs of points) for the threads.
-    fn new_on(threads: (usize, usize), p: &Polygons, kept: &Kept, work: usize) -> Smoothing {
-        let points = kept.points;
-        // The faces around each point, in face order: counted per run of faces, the runs'
-        // counts give each run where its faces go in every point's list, then each run fills
-        // its places. Runs are cut by the number of threads, and each point's list comes out
-        // in face order whatever the cut.
-        let runs = super::runs_of(kept.index, threads.0);
-        let count = |run: &super::Run| {
-            let mut counts = vec![0u32; points];
-            kept.run(run).each_points(&mut Vec::new(), |_, vs| {
-                for &v in vs {
-                    counts[v as usize] += 1;
-                }
-            });
-            counts
-        };
-        let mut starts: Vec<Vec<u32>> = if runs.len() == 1 {
-            vec![count(&runs[0])]
-        } else {
-            std::thread::scope(|scope| {
-                let handles: Vec<_> = runs.iter().map(|run| scope.spawn(|| count(run))).collect();
-                let counts = handles.into_iter().map(|h| h.join());
-                counts
-                    .map(|c| c.expect("counting does not panic"))
-                    .collect()
-            })
-        };
-        let mut offsets = vec![0u32; points + 1];
-        for v in 0..points {
-            let mut at = offsets[v];
-            for counts in &mut starts {
-                let n = counts[v];
-                counts[v] = at;
-                at += n;
-            }
-            offsets[v + 1] = at;
-        }
-        let faces: Vec<AtomicU32> = (0..offsets[points]).map(|_| AtomicU32::new(0)).collect();
-        let fill = |run: &super::Run, mut at: Vec<u32>| {
-            let first = run.first_face as u32;
-            kept.run(run).each_points(&mut Vec::new(), |f, vs| {
-                for &v in vs {
-                    let slot = &mut at[v as usize];
-                    // Each place is written by one run only: relaxed is enough.
-                    faces[*slot as usize].store(first + f as u32, Ordering::Relaxed);
-                    *slot += 1;
-                }
-            });
-        };
-        if runs.len() == 1 {
-            fill(&runs[0], starts.pop().expect("one run"));
-        } else {
-            std::thread::scope(|scope| {
-                for (run, at) in runs.iter().zip(starts) {
-                    scope.spawn(|| fill(run, at));
-                }
-            });
-        }
-        let faces: Vec<u32> = faces.into_iter().map(AtomicU32::into_inner).collect();
-
-        let test = PointTest {
-            half_cos: (p.crease_angle * 0.5).cos(),
-            // At or beyond π every pair is smoothed.
-            all: p.crease_angle >= std::f32::consts::PI,
-            offsets: &offsets,
-            faces: &faces,
-            face_normals: kept.face_normals,
-        };
-        let mut per_point = vec![
-            PointNormal {
-                mean: [0.0; 3],
-                row: NONE,
-            };
-            points
-        ];
-        let threads = threads.1.max(1);
-        let chunk = points.div_ceil(threads).max(1);
-        std::thread::scope(|scope| {
-            for (c, part) in per_point.chunks_mut(chunk).enumerate() {
-                let test = &test;
-                let mut work = move || {
-                    for (i, q) in part.iter_mut().enumerate() {
-                        *q = test.point(c * chunk + i);
-                    }
-                };
-                if threads == 1 {
-                    work();
-                } else {
-                    scope.spawn(work);
-                }
+        // Pass 1: each point's sum of its faces' normals, in face order and from zero, as
+        // `normal` below sums them (-0 + -0 stays -0; 0 + -0 is 0), and its corners (fewer
+        // than 2^31: a coordIndex has fewer values).
+        let mut means = vec![[0.0f32; 3]; kept.points];
+        let mut rows = vec![0u32; kept.points];
+        kept.each_points(&mut buf, |f, vs| {
+            let n = normal(f);
+            for &v in vs {
+                let m = &mut means[v as usize];
+                *m = (Vec3::from(*m) + n).into();
+                rows[v as usize] += 1;
             }
         });
-        // Only the points on creases keep their faces: the list of every point's faces is
-        // the largest array here, and the corners' pass comes next.
-        let mut rows = vec![0u32];
-        let mut row_faces = Vec::new();
-        for (v, q) in per_point.iter_mut().enumerate() {
-            if q.row == ROW {
-                q.row = (rows.len() - 1) as u32;
-                row_faces.extend_from_slice(&faces[offsets[v] as usize..offsets[v + 1] as usize]);
-                rows.push(row_faces.len() as u32);
+        let mut unused = 0;
+        for (m, r) in means.iter_mut().zip(&mut rows) {
+            let mean = Vec3::from(*m).normalize_or_zero();
+            *m = mean.into();
+            if *r == 0 {
+                unused += 1;
+            } else if mean == Vec3::ZERO {
+                // Faces that cancel out have no mean to share.
+                *r |= PAIRS;
             }
         }
-        drop((offsets, faces));
+        // Pass 2: a point whose faces all lie within half the crease angle of their mean has
+        // every pair within the crease angle; the others compare pairs.
+        if !all {
+            kept.each_points(&mut buf, |f, vs| {
+                let n = normal(f);
+                for &v in vs {
+                    let r = &mut rows[v as usize];
+                    if n.dot(Vec3::from(means[v as usize])) <= half_cos {
+                        *r |= PAIRS;
+                    }
+                }
+            });
+        }
+        // Pass 3: the faces of those points, in face order.
+        let mut offsets = vec![0u32];
+        for r in &mut rows {
+            if *r & PAIRS != 0 {
+                let corners = *r & !PAIRS;
+                *r = (offsets.len() - 1) as u32;
+                offsets.push(offsets[offsets.len() - 1] + corners);
+            } else {
+                *r = NONE;
+            }
+        }
+        let listed = offsets.len() - 1;
+        let mut faces = vec![Around::default(); offsets[listed] as usize];
+        if listed > 0 {
+            let mut at = offsets[..listed].to_vec();
+            kept.each_points(&mut buf, |f, vs| {
+                for &v in vs {
+                    let r = rows[v as usize];
+                    if r != NONE {
+                        let slot = &mut at[r as usize];
+                        faces[*slot as usize] = Around {
+                            face: f as u32,
+                            normal: kept.face_normals[f],
+                        };
+                        *slot += 1;
+                    }
+                }
+            });
+        }
+        // Every pair closer than the crease angle: every corner sums all the faces, which is
+        // the mean (the same sum in the same order). Only the other points keep their rows.
+        let cos = p.crease_angle.cos();
+        let mut work = work;
+        let mut kept_offsets = vec![0u32];
+        let mut kept_faces = Vec::new();
+        for (m, r) in means.iter_mut().zip(&mut rows) {
+            if *r == NONE {
+                continue;
+            }
+            let row = *r as usize;
+            let around = &faces[offsets[row] as usize..offsets[row + 1] as usize];
+            // The dot product is symmetric: each unordered pair once.
+            let pairs = around.len() * around.len().saturating_sub(1) / 2;
+            let smooth = Vec3::from(*m) != Vec3::ZERO
+                && pairs <= work
+                && around.iter().enumerate().all(|(i, f)| {
+                    let n_f = Vec3::from(f.normal);
+                    around[i + 1..]
+                        .iter()
+                        .all(|g| g.face == f.face || n_f.dot(Vec3::from(g.normal)) > cos)
+                });
+            if smooth {
+                work -= pairs;
+                *r = NONE;
+            } else {
+                *m = [0.0; 3];
+                *r = (kept_offsets.len() - 1) as u32;
+                kept_faces.extend_from_slice(around);
+                kept_offsets.push(kept_faces.len() as u32);
+            }
+        }
         Smoothing {
-            cos: p.crease_angle.cos(),
-            per_point,
-            offsets: rows,
-            faces: row_faces,
+            cos,
+            means,
+            rows,
+            offsets: kept_offsets,
+            faces: kept_faces,
+            unused,
             work_left: work,
         }
     }
@@ -182,8 +178,43 @@ impl Smoothing {
     /// The normal all corners of point `v` take, when they share one.
     #[inline]
     pub fn shared(&self, v: usize) -> Option<[f32; 3]> {
-        let PointNormal { mean, row } = self.per_point[v];
-        (row == NONE).then_some(mean)
+        (self.rows[v] == NONE).then(|| self.means[v])
+    }
+
+    /// The faces around point `v`, in face order, when its corners compare pairs (empty
+    /// otherwise).
+    pub fn row(&self, v: usize) -> &[Around] {
+        match self.rows[v] {
+            NONE => &[],
+            r => {
+                &self.faces
+                    [self.offsets[r as usize] as usize..self.offsets[r as usize + 1] as usize]
+            }
+        }
+    }
+
+    /// The row of point `v` when its corners compare pairs; rows are numbered from 0 in
+    /// point order.
+    #[inline]
+    pub fn row_number(&self, v: usize) -> Option<usize> {
+        let r = self.rows[v];
+        (r != NONE).then_some(r as usize)
+    }
+
+    /// How many faces the rows list in all.
+    pub fn listed(&self) -> usize {
+        self.faces.len()
+    }
+
+    /// How many points have rows.
+    pub fn rows(&self) -> usize {
+        self.offsets.len() - 1
+    }
+
+    /// The shared normals, one per point ([`Smoothing::shared`]; zero where there is none),
+    /// as a mesh's vertex normals.
+    pub fn take_means(&mut self) -> Vec<[f32; 3]> {
+        std::mem::take(&mut self.means)
     }
 
     /// The normal of corner (face `f`, vertex `v`), `n_f` being f's normal.
@@ -193,76 +224,27 @@ impl Smoothing {
         v: usize,
         f: usize,
         n_f: Vec3,
-        face_normals: &[[f32; 3]],
         work: &mut usize,
         skipped: &mut Count,
     ) -> Vec3 {
-        let PointNormal { mean, row } = self.per_point[v];
-        if row == NONE {
-            return Vec3::from(mean);
+        if self.rows[v] == NONE {
+            return Vec3::from(self.means[v]);
         }
-        let r = row as usize;
-        let around = &self.faces[self.offsets[r] as usize..self.offsets[r + 1] as usize];
+        let around = self.row(v);
         if around.len() > *work {
             skipped.add(f, v as i64);
             return n_f;
         }
         *work -= around.len();
         let mut sum = Vec3::ZERO;
-        for &g in around {
-            let n_g = Vec3::from(face_normals[g as usize]);
+        for g in around {
+            let n_g = Vec3::from(g.normal);
             // Strictly less than the crease angle: cos(angle) > cos(crease) (4.6.3.5).
-            if g as usize == f || n_f.dot(n_g) > self.cos {
+            if g.face as usize == f || n_f.dot(n_g) > self.cos {
                 sum += n_g;
             }
         }
         sum.try_normalize().unwrap_or(n_f)
-    }
-}
-
-/// What decides, per point, between the mean and comparing pairs.
-struct PointTest<'a> {
-    half_cos: f32,
-    all: bool,
-    offsets: &'a [u32],
-    faces: &'a [u32],
-    face_normals: &'a [[f32; 3]],
-}
-
-impl PointTest<'_> {
-    /// Point `v`: the mean of its faces' normals when every face lies within half the crease
-    /// angle of the first one (then every pair is within the crease angle) or of the mean;
-    /// otherwise a row. A point no face uses has the zero mean (never asked for).
-    fn point(&self, v: usize) -> PointNormal {
-        let around = &self.faces[self.offsets[v] as usize..self.offsets[v + 1] as usize];
-        let normal = |f: u32| Vec3::from(self.face_normals[f as usize]);
-        let Some((&first, rest)) = around.split_first() else {
-            return PointNormal {
-                mean: [0.0; 3],
-                row: NONE,
-            };
-        };
-        let first = normal(first);
-        // From zero, in face order, as a running sum would be (-0 + -0 stays -0; 0 + -0 is 0).
-        let mut sum = Vec3::ZERO + first;
-        let mut outside = false;
-        for &f in rest {
-            let n = normal(f);
-            outside |= !self.all && n.dot(first) <= self.half_cos;
-            sum += n;
-        }
-        let mean = sum.normalize_or_zero();
-        let row = if mean == Vec3::ZERO {
-            true
-        } else if outside {
-            around.iter().any(|&f| normal(f).dot(mean) <= self.half_cos)
-        } else {
-            false
-        };
-        PointNormal {
-            mean: if row { [0.0; 3] } else { mean.into() },
-            row: if row { ROW } else { NONE },
-        }
     }
 }
 
@@ -271,18 +253,20 @@ mod tests {
     use super::*;
     use crate::faces::{Polygons, TexCoord};
 
-    /// The same means, rows and row lists on any number of threads, on a bumpy surface whose
-    /// crease points are many (and one face with a repeated point).
+    /// Every corner's normal is what 4.6.3.5 says, bit for bit: the sum, in face order, of
+    /// the normals of the faces around its point that are closer to its face than the crease
+    /// angle. On a bumpy surface with many creases, points whose faces cancel out, and a face
+    /// with a repeated point; and only real creases keep rows.
     #[test]
-    fn smoothing_is_the_same_on_any_number_of_threads() {
-        let n: i32 = 120;
+    fn every_corner_takes_the_sum_of_its_near_faces() {
+        let n: i32 = 60;
         let mut seed = 99u32;
         let mut next = || {
             seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
             (seed >> 8) as f32 / (1 << 24) as f32
         };
-        let points: Vec<[f32; 3]> = (0..n * n)
-            .map(|k| [(k % n) as f32, next() * 2.0, (k / n) as f32])
+        let mut points: Vec<[f32; 3]> = (0..n * n)
+            .map(|k| [(k % n) as f32, next() * 1.5, (k / n) as f32])
             .collect();
         let mut index = Vec::new();
         for i in 0..n - 1 {
@@ -292,38 +276,87 @@ mod tests {
             }
         }
         index.extend_from_slice(&[0, n, 1, n, -1]);
-        let p = Polygons {
-            points: &points,
-            coord_index: &index,
-            color: None,
-            normal: None,
-            tex_coord: TexCoord::None,
-            ccw: true,
-            convex: true,
-            crease_angle: 0.7,
-        };
-        let faces = index.iter().filter(|&&i| i < 0).count();
-        let mut face_normals = vec![[0.0f32; 3]; faces];
-        let pass = crate::faces::face_pass_on(1, &points, &index, true, false, &mut face_normals);
-        let kept = Kept {
-            points: points.len(),
-            index: &index,
-            face_normals: &face_normals,
-            clean: pass.clean,
-        };
-        let key = |s: &Smoothing| {
-            let per: Vec<([u32; 3], u32)> = s
-                .per_point
-                .iter()
-                .map(|q| (q.mean.map(f32::to_bits), q.row))
-                .collect();
-            (per, s.offsets.clone(), s.faces.clone())
-        };
-        let one = key(&Smoothing::new_on((1, 1), &p, &kept, 1 << 30));
-        assert!(one.1.len() > 100, "crease points: {}", one.1.len());
-        for threads in [(2, 2), (3, 5), (8, 1), (1, 7)] {
-            let other = key(&Smoothing::new_on(threads, &p, &kept, 1 << 30));
-            assert!(other == one, "{threads:?} threads differ from one");
+        // Two faces facing each other about one edge: their normals cancel at its points.
+        let a = points.len() as i32;
+        points.extend_from_slice(&[[0.0, -5.0, 0.0], [1.0, -5.0, 0.0], [0.0, -4.0, 0.0]]);
+        points.push([0.0, -5.0, 0.0]);
+        index.extend_from_slice(&[a, a + 1, a + 2, -1, a + 2, a + 1, a + 3, -1]);
+        for crease in [0.3f32, 0.7, 1.2, 3.2] {
+            let p = Polygons {
+                points: &points,
+                coord_index: &index,
+                color: None,
+                normal: None,
+                tex_coord: TexCoord::None,
+                ccw: true,
+                convex: true,
+                crease_angle: crease,
+            };
+            let faces = index.iter().filter(|&&i| i < 0).count();
+            let mut face_normals = vec![[0.0f32; 3]; faces];
+            let pass =
+                crate::faces::face_pass_on(1, &points, &index, true, false, &mut face_normals);
+            let kept = Kept {
+                points: points.len(),
+                index: &index,
+                face_normals: &face_normals,
+                clean: pass.clean,
+            };
+            let s = Smoothing::new(&p, &kept, usize::MAX);
+            // The faces around each point, with one entry per corner, in face order.
+            let mut around: Vec<Vec<usize>> = vec![Vec::new(); points.len()];
+            kept.each_points(&mut Vec::new(), |f, vs| {
+                for &v in vs {
+                    around[v as usize].push(f);
+                }
+            });
+            let (mut work, mut skipped) = (usize::MAX, Count::default());
+            let (mut corners, mut creases) = (0, 0);
+            kept.each_points(&mut Vec::new(), |f, vs| {
+                let n_f = Vec3::from(face_normals[f]);
+                for &v in vs {
+                    let mut sum = Vec3::ZERO;
+                    for &g in &around[v as usize] {
+                        let n_g = Vec3::from(face_normals[g]);
+                        if g == f || n_f.dot(n_g) > crease.cos() {
+                            sum += n_g;
+                        }
+                    }
+                    let want = sum.try_normalize().unwrap_or(n_f);
+                    let got = s
+                        .shared(v as usize)
+                        .map(Vec3::from)
+                        .unwrap_or_else(|| s.normal(v as usize, f, n_f, &mut work, &mut skipped));
+                    assert_eq!(
+                        got.to_array().map(f32::to_bits),
+                        want.to_array().map(f32::to_bits),
+                        "crease {crease}, face {f}, point {v}"
+                    );
+                    corners += 1;
+                }
+            });
+            for r in 0..s.rows() {
+                let row: Vec<u32> = s.faces[s.offsets[r] as usize..s.offsets[r + 1] as usize]
+                    .iter()
+                    .map(|g| g.face)
+                    .collect();
+                let normal = |f: u32| Vec3::from(face_normals[f as usize]);
+                let crease_pair = row.iter().any(|&f| {
+                    row.iter()
+                        .any(|&g| normal(f).dot(normal(g)) <= crease.cos())
+                });
+                let cancels = row.iter().map(|&f| normal(f)).sum::<Vec3>() == Vec3::ZERO;
+                assert!(crease_pair || cancels, "crease {crease}: row {r} is smooth");
+                creases += 1;
+            }
+            assert_eq!(skipped.n, 0);
+            assert!(corners > 20_000);
+            // Creases at the smaller angles, only the cancelling pair at π and beyond.
+            if crease < 1.0 {
+                assert!(creases > 100, "crease {crease}: {creases} rows");
+            } else if crease > 3.0 {
+                assert_eq!(creases, 2, "crease {crease}");
+            }
         }
     }
 }

@@ -1,0 +1,222 @@
+//! The usual big mesh, without the corner-by-corner pass: every face a triangle kept whole,
+//! every point used, normals smoothed by creaseAngle, no colours or texture coordinates.
+//! Vertex i is then point i with its shared normal, and the triangles are the coordIndex
+//! without its separators, copied across threads. Only the points on creases (few: see
+//! `smooth`) give their corners normals of their own, point by point and each in face order:
+//! the first is the point's vertex, the others new vertices after the points, patched into
+//! the triangles. The same vertices and triangles on any number of threads.
+
+use super::smooth::Smoothing;
+use super::{Count, cores};
+use crate::mesh::Vertices;
+use glam::Vec3;
+
+/// How many vertices of one crease point are compared before a new one is made regardless
+/// (as in `weld`).
+const CHAIN: usize = 12;
+
+const NONE: u32 = u32::MAX;
+
+/// Whether the mesh has this layout: every face kept whole (`clean`), one triangle each, each
+/// followed by a separator (so face `f` is `index[4f..4f + 3]`), and every point used.
+pub(crate) fn applies(
+    index: &[i32],
+    faces: usize,
+    triangles: usize,
+    clean: bool,
+    smoothing: &Smoothing,
+) -> bool {
+    clean && triangles == faces && index.len() == faces * 4 && smoothing.unused == 0
+}
+
+/// The vertices and triangles (wound for `ccw`) of a mesh for which [`applies`] holds.
+pub(crate) fn build(
+    points: &[[f32; 3]],
+    index: &[i32],
+    ccw: bool,
+    face_normals: &[[f32; 3]],
+    mut smoothing: Smoothing,
+    skipped: &mut Count,
+) -> (Vertices, Vec<[u32; 3]>) {
+    let faces = index.len() / 4;
+    let mut out = vec![[0u32; 3]; faces];
+    let threads = super::threads_for(index.len()).min(cores()).max(1);
+    let chunk = faces.div_ceil(threads).max(1);
+    let fill = |first: usize, part: &mut [[u32; 3]]| {
+        for (i, t) in part.iter_mut().enumerate() {
+            let at = 4 * (first + i);
+            let [a, b, c] = [index[at], index[at + 1], index[at + 2]].map(|v| v as u32);
+            *t = if ccw { [a, b, c] } else { [a, c, b] };
+        }
+    };
+    if threads == 1 {
+        fill(0, &mut out);
+    } else {
+        std::thread::scope(|scope| {
+            for (c, part) in out.chunks_mut(chunk).enumerate() {
+                scope.spawn(move || fill(c * chunk, part));
+            }
+        });
+    }
+    // Room for the most new vertices creases can make (all but the first corner of each
+    // crease point), so that neither array is copied as it grows.
+    let more = smoothing.listed() - smoothing.rows();
+    let mut positions = Vec::with_capacity(points.len() + more);
+    positions.extend_from_slice(points);
+    let mut normals = smoothing.take_means();
+    normals.reserve_exact(more);
+    if smoothing.rows() > 0 {
+        patch_creases(
+            points,
+            index,
+            ccw,
+            face_normals,
+            &smoothing,
+            &mut positions,
+            &mut normals,
+            &mut out,
+            skipped,
+        );
+    }
+    let vertices = Vertices {
+        positions,
+        normals,
+        colors: Vec::new(),
+        tex_coords: Vec::new(),
+    };
+    (vertices, out)
+}
+
+/// The corners of crease points, in face order (the faces are read in order, and each
+/// corner's row is near the last one's): each its own normal, welded among its point's
+/// vertices (the point's own first, then new ones after the points), patched into `out`.
+#[allow(clippy::too_many_arguments)]
+fn patch_creases(
+    points: &[[f32; 3]],
+    index: &[i32],
+    ccw: bool,
+    face_normals: &[[f32; 3]],
+    smoothing: &Smoothing,
+    positions: &mut Vec<[f32; 3]>,
+    normals: &mut Vec<[f32; 3]>,
+    out: &mut [[u32; 3]],
+    skipped: &mut Count,
+) {
+    let mut work = smoothing.work_left;
+    // Per row, its point's latest vertex; each new one links on to the one before in
+    // `new_next` (by its number after the points), and the point's own vertex ends the chain.
+    let mut head = vec![NONE; smoothing.rows()];
+    let mut new_next: Vec<u32> = Vec::new();
+    for (g, (corners, n_g)) in index.chunks_exact(4).zip(face_normals).enumerate() {
+        for (j, &v) in corners[..3].iter().enumerate() {
+            let v = v as usize;
+            let Some(r) = smoothing.row_number(v) else {
+                continue;
+            };
+            let n: [f32; 3] = smoothing
+                .normal(v, g, Vec3::from(*n_g), &mut work, skipped)
+                .into();
+            let id = if head[r] == NONE {
+                normals[v] = n;
+                head[r] = v as u32;
+                v as u32
+            } else {
+                let mut at = head[r];
+                let mut links = 0;
+                while at != NONE && links < CHAIN && normals[at as usize] != n {
+                    at = if at as usize == v {
+                        NONE
+                    } else {
+                        new_next[at as usize - points.len()]
+                    };
+                    links += 1;
+                }
+                if at != NONE && links < CHAIN {
+                    at
+                } else {
+                    let id = positions.len() as u32;
+                    positions.push(points[v]);
+                    normals.push(n);
+                    new_next.push(head[r]);
+                    head[r] = id;
+                    id
+                }
+            };
+            // Wound the other way when `ccw` is FALSE: corners 1 and 2 swap.
+            let slot = if ccw || j == 0 { j } else { 3 - j };
+            out[g][slot] = id;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::faces::{Limits, Polygons, Problems, TexCoord, tessellate};
+
+    /// The fast path gives every triangle corner the position and normal, bit for bit, that
+    /// the corner-by-corner pass gives it (which it takes when one point is unused), with as
+    /// many vertices; for both windings, many creases, and more than one thread's worth of
+    /// faces.
+    #[test]
+    fn the_same_corners_as_the_general_pass() {
+        let n: i32 = 200;
+        let mut seed = 7u32;
+        let mut next = || {
+            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+            (seed >> 8) as f32 / (1 << 24) as f32
+        };
+        let points: Vec<[f32; 3]> = (0..n * n)
+            .map(|k| [(k % n) as f32, next() * 1.2, (k / n) as f32])
+            .collect();
+        let mut index = Vec::new();
+        for i in 0..n - 1 {
+            for j in 0..n - 1 {
+                let (v, w) = (i * n + j, (i + 1) * n + j);
+                index.extend_from_slice(&[v, w, v + 1, -1, v + 1, w, w + 1, -1]);
+            }
+        }
+        let mut with_unused = points.clone();
+        with_unused.push([1e3, 1e3, 1e3]);
+        let limits = Limits {
+            triangles: usize::MAX,
+            smoothing_work: usize::MAX,
+        };
+        for ccw in [true, false] {
+            let mesh = |points: &[[f32; 3]]| {
+                let p = Polygons {
+                    points,
+                    coord_index: &index,
+                    color: None,
+                    normal: None,
+                    tex_coord: TexCoord::None,
+                    ccw,
+                    convex: true,
+                    crease_angle: 0.8,
+                };
+                let mut problems = Problems::default();
+                let built = tessellate(&p, limits, &mut problems).expect("built");
+                assert_eq!(problems, Problems::default());
+                built
+            };
+            let (fast, fast_triangles) = mesh(&points);
+            let (general, general_triangles) = mesh(&with_unused);
+            // The fast path numbers vertices by point: vertex i is point i.
+            assert_eq!(fast.positions[..points.len()], points[..]);
+            assert!(fast.positions.len() > points.len() + 1000, "creases");
+            assert_eq!(fast.positions.len(), general.positions.len());
+            assert_eq!(fast_triangles.len(), general_triangles.len());
+            let corner = |v: &crate::mesh::Vertices, i: u32| {
+                let i = i as usize;
+                (
+                    v.positions[i].map(f32::to_bits),
+                    v.normals[i].map(f32::to_bits),
+                )
+            };
+            for (a, b) in fast_triangles.iter().zip(&general_triangles) {
+                for (&i, &j) in a.iter().zip(b) {
+                    assert_eq!(corner(&fast, i), corner(&general, j), "ccw {ccw}");
+                }
+            }
+        }
+    }
+}
