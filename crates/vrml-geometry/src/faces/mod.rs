@@ -383,14 +383,7 @@ fn build(
         && smooth_triangles::applies(index, faces, triangles, clean, s)
     {
         let s = smoothing.expect("smoothing");
-        let built = smooth_triangles::build(
-            points,
-            index,
-            p.ccw,
-            &face_normals,
-            s,
-            &mut problems.smoothing,
-        );
+        let built = smooth_triangles::build(points, index, p.ccw, s, &mut problems.smoothing);
         return Ok(built);
     }
 

@@ -32,6 +32,10 @@ pub(crate) struct Smoothing {
     /// and far apart in the face normals).
     offsets: Vec<u32>,
     faces: Vec<Around>,
+    /// Per entry of `faces`: where the point is among the face's corners (at most 255).
+    corners: Vec<u8>,
+    /// The point of each row.
+    row_points: Vec<u32>,
     /// Points no kept face uses.
     pub unused: usize,
     /// Pair comparisons still allowed.
@@ -47,9 +51,12 @@ pub(crate) struct Around {
 
 /// The corners of the point share its mean.
 const NONE: u32 = u32::MAX;
-/// While deciding, `rows` holds the point's number of corners, with this bit when its faces
-/// must be listed and compared in pairs.
-const PAIRS: u32 = 1 << 31;
+/// While deciding, per point: its corners share the mean,
+const SHARED: u8 = 0;
+/// its faces must be listed and compared in pairs,
+const PAIRS: u8 = 1;
+/// or compared with the mean first (pass 2).
+const CHECK: u8 = 2;
 
 impl Smoothing {
     /// Whether `p` smooths at all (creaseAngle > 0; 0 is flat: every corner its face normal).
@@ -67,8 +74,7 @@ impl Smoothing {
         let mut buf = Vec::new();
 
         // Pass 1: each point's sum of its faces' normals, in face order and from zero, as
-        // `normal` below sums them (-0 + -0 stays -0; 0 + -0 is 0), and its corners (fewer
-        // than 2^31: a coordIndex has fewer values).
+        // `normal` below sums them (-0 + -0 stays -0; 0 + -0 is 0), and its corners.
         let mut means = vec![[0.0f32; 3]; kept.points];
         let mut rows = vec![0u32; kept.points];
         kept.each_points(&mut buf, |f, vs| {
@@ -79,47 +85,59 @@ impl Smoothing {
                 rows[v as usize] += 1;
             }
         });
+        // Which points may have corners with normals of their own: those whose faces cancel
+        // out (no mean to share) and, unless every pair is smoothed, any of them (pass 2).
         let mut unused = 0;
-        for (m, r) in means.iter_mut().zip(&mut rows) {
+        let mut state = vec![SHARED; kept.points];
+        let mut check = false;
+        for ((m, &k), q) in means.iter_mut().zip(&rows).zip(&mut state) {
             let mean = Vec3::from(*m).normalize_or_zero();
             *m = mean.into();
-            if *r == 0 {
+            *q = if k == 0 {
                 unused += 1;
+                SHARED
             } else if mean == Vec3::ZERO {
                 // Faces that cancel out have no mean to share.
-                *r |= PAIRS;
-            }
+                PAIRS
+            } else if all {
+                SHARED
+            } else {
+                check = true;
+                CHECK
+            };
         }
         // Pass 2: a point whose faces all lie within half the crease angle of their mean has
         // every pair within the crease angle; the others compare pairs.
-        if !all {
+        if check {
             kept.each_points(&mut buf, |f, vs| {
                 let n = normal(f);
                 for &v in vs {
-                    let r = &mut rows[v as usize];
-                    if n.dot(Vec3::from(means[v as usize])) <= half_cos {
-                        *r |= PAIRS;
+                    let q = &mut state[v as usize];
+                    if *q == CHECK && n.dot(Vec3::from(means[v as usize])) <= half_cos {
+                        *q = PAIRS;
                     }
                 }
             });
         }
         // Pass 3: the faces of those points, in face order.
         let mut offsets = vec![0u32];
-        for r in &mut rows {
-            if *r & PAIRS != 0 {
-                let corners = *r & !PAIRS;
+        for (r, &q) in rows.iter_mut().zip(&state) {
+            if q == PAIRS {
+                let corners = *r;
                 *r = (offsets.len() - 1) as u32;
                 offsets.push(offsets[offsets.len() - 1] + corners);
             } else {
                 *r = NONE;
             }
         }
+        drop(state);
         let listed = offsets.len() - 1;
         let mut faces = vec![Around::default(); offsets[listed] as usize];
+        let mut corners = vec![0u8; offsets[listed] as usize];
         if listed > 0 {
             let mut at = offsets[..listed].to_vec();
             kept.each_points(&mut buf, |f, vs| {
-                for &v in vs {
+                for (j, &v) in vs.iter().enumerate() {
                     let r = rows[v as usize];
                     if r != NONE {
                         let slot = &mut at[r as usize];
@@ -127,6 +145,7 @@ impl Smoothing {
                             face: f as u32,
                             normal: kept.face_normals[f],
                         };
+                        corners[*slot as usize] = j.min(255) as u8;
                         *slot += 1;
                     }
                 }
@@ -138,7 +157,9 @@ impl Smoothing {
         let mut work = work;
         let mut kept_offsets = vec![0u32];
         let mut kept_faces = Vec::new();
-        for (m, r) in means.iter_mut().zip(&mut rows) {
+        let mut kept_corners = Vec::new();
+        let mut row_points = Vec::new();
+        for (v, (m, r)) in means.iter_mut().zip(&mut rows).enumerate() {
             if *r == NONE {
                 continue;
             }
@@ -161,7 +182,10 @@ impl Smoothing {
                 *m = [0.0; 3];
                 *r = (kept_offsets.len() - 1) as u32;
                 kept_faces.extend_from_slice(around);
+                kept_corners
+                    .extend_from_slice(&corners[offsets[row] as usize..offsets[row + 1] as usize]);
                 kept_offsets.push(kept_faces.len() as u32);
+                row_points.push(v as u32);
             }
         }
         Smoothing {
@@ -170,6 +194,8 @@ impl Smoothing {
             rows,
             offsets: kept_offsets,
             faces: kept_faces,
+            corners: kept_corners,
+            row_points,
             unused,
             work_left: work,
         }
@@ -193,12 +219,14 @@ impl Smoothing {
         }
     }
 
-    /// The row of point `v` when its corners compare pairs; rows are numbered from 0 in
-    /// point order.
-    #[inline]
-    pub fn row_number(&self, v: usize) -> Option<usize> {
-        let r = self.rows[v];
-        (r != NONE).then_some(r as usize)
+    /// Row `r`: its point, and its faces with where the point is among each one's corners.
+    pub fn row_at(&self, r: usize) -> (usize, &[Around], &[u8]) {
+        let range = self.offsets[r] as usize..self.offsets[r + 1] as usize;
+        (
+            self.row_points[r] as usize,
+            &self.faces[range.clone()],
+            &self.corners[range],
+        )
     }
 
     /// How many faces the rows list in all.
@@ -276,6 +304,24 @@ mod tests {
             }
         }
         index.extend_from_slice(&[0, n, 1, n, -1]);
+        // Fans of 40 faces: one nearly flat, one a steep cone, one with a fold on one side.
+        for (c, (height, fold)) in [(0.05f32, 0.0f32), (3.0, 0.0), (0.05, 2.0)]
+            .iter()
+            .enumerate()
+        {
+            let centre = points.len() as i32;
+            let x = 100.0 + 10.0 * c as f32;
+            points.push([x, *height, 0.0]);
+            for s in 0..40 {
+                let a = s as f32 * std::f32::consts::TAU / 40.0;
+                let up = if s < 5 { *fold } else { 0.0 } + 0.02 * (s % 3) as f32;
+                points.push([x + a.cos(), up, a.sin()]);
+            }
+            for s in 0..40 {
+                let (a, b) = (centre + 1 + s, centre + 1 + (s + 1) % 40);
+                index.extend_from_slice(&[centre, b, a, -1]);
+            }
+        }
         // Two faces facing each other about one edge: their normals cancel at its points.
         let a = points.len() as i32;
         points.extend_from_slice(&[[0.0, -5.0, 0.0], [1.0, -5.0, 0.0], [0.0, -4.0, 0.0]]);

@@ -15,8 +15,6 @@ use glam::Vec3;
 /// (as in `weld`).
 const CHAIN: usize = 12;
 
-const NONE: u32 = u32::MAX;
-
 /// Whether the mesh has this layout: every face kept whole (`clean`), one triangle each, each
 /// followed by a separator (so face `f` is `index[4f..4f + 3]`), and every point used.
 pub(crate) fn applies(
@@ -34,7 +32,6 @@ pub(crate) fn build(
     points: &[[f32; 3]],
     index: &[i32],
     ccw: bool,
-    face_normals: &[[f32; 3]],
     mut smoothing: Smoothing,
     skipped: &mut Count,
 ) -> (Vertices, Vec<[u32; 3]>) {
@@ -68,9 +65,7 @@ pub(crate) fn build(
     if smoothing.rows() > 0 {
         patch_creases(
             points,
-            index,
             ccw,
-            face_normals,
             &smoothing,
             &mut positions,
             &mut normals,
@@ -87,15 +82,14 @@ pub(crate) fn build(
     (vertices, out)
 }
 
-/// The corners of crease points, in face order (the faces are read in order, and each
-/// corner's row is near the last one's): each its own normal, welded among its point's
-/// vertices (the point's own first, then new ones after the points), patched into `out`.
+/// The corners of crease points, point by point and each in face order (everything a
+/// corner needs is in its point's row: the faces' normals and where the point is among their
+/// corners): each its own normal, welded among its point's vertices (the point's own first,
+/// then new ones after the points), patched into `out`.
 #[allow(clippy::too_many_arguments)]
 fn patch_creases(
     points: &[[f32; 3]],
-    index: &[i32],
     ccw: bool,
-    face_normals: &[[f32; 3]],
     smoothing: &Smoothing,
     positions: &mut Vec<[f32; 3]>,
     normals: &mut Vec<[f32; 3]>,
@@ -103,48 +97,39 @@ fn patch_creases(
     skipped: &mut Count,
 ) {
     let mut work = smoothing.work_left;
-    // Per row, its point's latest vertex; each new one links on to the one before in
-    // `new_next` (by its number after the points), and the point's own vertex ends the chain.
-    let mut head = vec![NONE; smoothing.rows()];
-    let mut new_next: Vec<u32> = Vec::new();
-    for (g, (corners, n_g)) in index.chunks_exact(4).zip(face_normals).enumerate() {
-        for (j, &v) in corners[..3].iter().enumerate() {
-            let v = v as usize;
-            let Some(r) = smoothing.row_number(v) else {
-                continue;
-            };
+    let mut mine: Vec<u32> = Vec::with_capacity(CHAIN);
+    for r in 0..smoothing.rows() {
+        let (v, around, corners) = smoothing.row_at(r);
+        mine.clear();
+        for (g, &j) in around.iter().zip(corners) {
             let n: [f32; 3] = smoothing
-                .normal(v, g, Vec3::from(*n_g), &mut work, skipped)
+                .normal(v, g.face as usize, Vec3::from(g.normal), &mut work, skipped)
                 .into();
-            let id = if head[r] == NONE {
-                normals[v] = n;
-                head[r] = v as u32;
-                v as u32
-            } else {
-                let mut at = head[r];
-                let mut links = 0;
-                while at != NONE && links < CHAIN && normals[at as usize] != n {
-                    at = if at as usize == v {
-                        NONE
-                    } else {
-                        new_next[at as usize - points.len()]
-                    };
-                    links += 1;
+            // Searched from the newest, as `weld` does.
+            let found = mine
+                .iter()
+                .rev()
+                .take(CHAIN)
+                .find(|&&id| normals[id as usize] == n);
+            let id = match (found, mine.is_empty()) {
+                (Some(&id), _) => id,
+                (None, true) => {
+                    normals[v] = n;
+                    mine.push(v as u32);
+                    v as u32
                 }
-                if at != NONE && links < CHAIN {
-                    at
-                } else {
+                (None, false) => {
                     let id = positions.len() as u32;
                     positions.push(points[v]);
                     normals.push(n);
-                    new_next.push(head[r]);
-                    head[r] = id;
+                    mine.push(id);
                     id
                 }
             };
             // Wound the other way when `ccw` is FALSE: corners 1 and 2 swap.
+            let j = usize::from(j);
             let slot = if ccw || j == 0 { j } else { 3 - j };
-            out[g][slot] = id;
+            out[g.face as usize][slot] = id;
         }
     }
 }
