@@ -210,6 +210,7 @@ fn write_file(
     produce: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> std::io::Result<()> {
     let existing = std::fs::metadata(path).ok();
+    let replacing = existing.is_some();
     // A device or a FIFO (`-o /dev/null`, a pipe) cannot be replaced by a rename: write into it.
     if let Some(meta) = &existing
         && !meta.is_file()
@@ -241,8 +242,12 @@ fn write_file(
     let temp = builder.tempfile_in(dir)?;
     // On any error the temporary file is removed when `temp` is dropped.
     write_chain(temp.as_file(), gzip, keep, produce)?;
-    // On disk before it takes the old file's place: after a crash, the old file or the new.
-    temp.as_file().sync_all()?;
+    // On disk before it takes an old file's place: after a crash, the old file or the new.
+    // A new file has no old one to keep, and the flush would cost more than writing: a
+    // converted big mesh is renamed into place as the kernel has it.
+    if replacing {
+        temp.as_file().sync_all()?;
+    }
     temp.persist(&target).map_err(|e| e.error)?;
     Ok(())
 }
