@@ -217,6 +217,9 @@ pub(crate) struct Kept<'a> {
     pub index: &'a [i32],
     pub face_normals: &'a [[f32; 3]],
     pub clean: bool,
+    /// Clean, and every face a triangle followed by a separator: face `f` is
+    /// `index[4f..4f + 3]`, and the passes read it so, without looking for separators.
+    pub triangles: bool,
 }
 
 impl<'a> Kept<'a> {
@@ -244,6 +247,12 @@ impl<'a> Kept<'a> {
     /// clean face's corners.
     #[inline]
     pub fn each_points(&self, buf: &mut Vec<i32>, mut visit: impl FnMut(usize, &[i32])) {
+        if self.triangles {
+            for (f, face) in self.index.chunks_exact(4).enumerate() {
+                visit(f, &face[..3]);
+            }
+            return;
+        }
         let mut ignored = Count::default();
         let mut ks = Vec::new();
         for_each_face(self.index, &mut ignored, |f, start, end| {
@@ -373,19 +382,21 @@ fn build(
         index,
         face_normals: &face_normals,
         clean,
+        triangles: clean && triangles == faces && index.len() == faces * 4,
     };
     let smoothing = Smoothing::wanted(p).then(|| Smoothing::new(p, &kept, limits.smoothing_work));
-
-    let box_axes = box_mapping(lo, hi);
     let plain = p.color.is_none() && matches!(p.tex_coord, TexCoord::None);
     if plain
+        && kept.triangles
         && let Some(s) = &smoothing
-        && smooth_triangles::applies(index, faces, triangles, clean, s)
+        && s.unused == 0
     {
         let s = smoothing.expect("smoothing");
         let built = smooth_triangles::build(points, index, p.ccw, s, &mut problems.smoothing);
         return Ok(built);
     }
+
+    let box_axes = box_mapping(lo, hi);
 
     // Pass 3: corners to vertices, faces to triangles.
     let mut weld = Weld::new(

@@ -347,6 +347,7 @@ mod tests {
                 index: &index,
                 face_normals: &face_normals,
                 clean: pass.clean,
+                triangles: false,
             };
             let s = Smoothing::new(&p, &kept, usize::MAX);
             // The faces around each point, with one entry per corner, in face order.

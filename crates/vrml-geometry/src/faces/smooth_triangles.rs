@@ -15,19 +15,8 @@ use glam::Vec3;
 /// (as in `weld`).
 const CHAIN: usize = 12;
 
-/// Whether the mesh has this layout: every face kept whole (`clean`), one triangle each, each
-/// followed by a separator (so face `f` is `index[4f..4f + 3]`), and every point used.
-pub(crate) fn applies(
-    index: &[i32],
-    faces: usize,
-    triangles: usize,
-    clean: bool,
-    smoothing: &Smoothing,
-) -> bool {
-    clean && triangles == faces && index.len() == faces * 4 && smoothing.unused == 0
-}
-
-/// The vertices and triangles (wound for `ccw`) of a mesh for which [`applies`] holds.
+/// The vertices and triangles (wound for `ccw`) of a mesh whose faces are triangles as
+/// `Kept::triangles` says, and whose points are all used.
 pub(crate) fn build(
     points: &[[f32; 3]],
     index: &[i32],
@@ -139,9 +128,10 @@ mod tests {
     use crate::faces::{Limits, Polygons, Problems, TexCoord, tessellate};
 
     /// The fast path gives every triangle corner the position and normal, bit for bit, that
-    /// the corner-by-corner pass gives it (which it takes when one point is unused), with as
-    /// many vertices; for both windings, many creases, and more than one thread's worth of
-    /// faces.
+    /// the corner-by-corner pass gives it, with as many vertices: the pass takes over when one
+    /// point is unused, and when the last face has no separator (then the smoothing, too,
+    /// reads the faces by their separators). For both windings, many creases, and more than
+    /// one thread's worth of faces.
     #[test]
     fn the_same_corners_as_the_general_pass() {
         let n: i32 = 200;
@@ -167,10 +157,10 @@ mod tests {
             smoothing_work: usize::MAX,
         };
         for ccw in [true, false] {
-            let mesh = |points: &[[f32; 3]]| {
+            let mesh = |points: &[[f32; 3]], index: &[i32]| {
                 let p = Polygons {
                     points,
-                    coord_index: &index,
+                    coord_index: index,
                     color: None,
                     normal: None,
                     tex_coord: TexCoord::None,
@@ -183,8 +173,9 @@ mod tests {
                 assert_eq!(problems, Problems::default());
                 built
             };
-            let (fast, fast_triangles) = mesh(&points);
-            let (general, general_triangles) = mesh(&with_unused);
+            let (fast, fast_triangles) = mesh(&points, &index);
+            let (general, general_triangles) = mesh(&with_unused, &index);
+            let (unended, unended_triangles) = mesh(&points, &index[..index.len() - 1]);
             // The fast path numbers vertices by point: vertex i is point i.
             assert_eq!(fast.positions[..points.len()], points[..]);
             assert!(fast.positions.len() > points.len() + 1000, "creases");
@@ -197,9 +188,15 @@ mod tests {
                     v.normals[i].map(f32::to_bits),
                 )
             };
-            for (a, b) in fast_triangles.iter().zip(&general_triangles) {
-                for (&i, &j) in a.iter().zip(b) {
+            assert_eq!(fast.positions.len(), unended.positions.len());
+            for ((a, b), c) in fast_triangles
+                .iter()
+                .zip(&general_triangles)
+                .zip(&unended_triangles)
+            {
+                for ((&i, &j), &k) in a.iter().zip(b).zip(c) {
                     assert_eq!(corner(&fast, i), corner(&general, j), "ccw {ccw}");
+                    assert_eq!(corner(&fast, i), corner(&unended, k), "ccw {ccw}");
                 }
             }
         }
