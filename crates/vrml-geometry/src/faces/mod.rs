@@ -813,6 +813,28 @@ impl BoxAxes {
     }
 }
 
+/// A test mesh: an n × n grid of points at unit spacing with random heights below `height`
+/// (a fixed sequence from `seed`), two triangles per cell, each ended by -1.
+#[cfg(test)]
+pub(crate) fn bumpy_grid(n: i32, seed: u32, height: f32) -> (Vec<[f32; 3]>, Vec<i32>) {
+    let mut seed = seed;
+    let mut next = || {
+        seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+        (seed >> 8) as f32 / (1 << 24) as f32
+    };
+    let points = (0..n * n)
+        .map(|k| [(k % n) as f32, next() * height, (k / n) as f32])
+        .collect();
+    let mut index = Vec::new();
+    for i in 0..n - 1 {
+        for j in 0..n - 1 {
+            let (v, w) = (i * n + j, (i + 1) * n + j);
+            index.extend_from_slice(&[v, w, v + 1, -1, v + 1, w, w + 1, -1]);
+        }
+    }
+    (points, index)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -288,21 +288,7 @@ mod tests {
     #[test]
     fn every_corner_takes_the_sum_of_its_near_faces() {
         let n: i32 = 60;
-        let mut seed = 99u32;
-        let mut next = || {
-            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
-            (seed >> 8) as f32 / (1 << 24) as f32
-        };
-        let mut points: Vec<[f32; 3]> = (0..n * n)
-            .map(|k| [(k % n) as f32, next() * 1.5, (k / n) as f32])
-            .collect();
-        let mut index = Vec::new();
-        for i in 0..n - 1 {
-            for j in 0..n - 1 {
-                let (v, w) = (i * n + j, (i + 1) * n + j);
-                index.extend_from_slice(&[v, w, v + 1, -1, v + 1, w, w + 1, -1]);
-            }
-        }
+        let (mut points, mut index) = crate::faces::bumpy_grid(n, 99, 1.5);
         index.extend_from_slice(&[0, n, 1, n, -1]);
         // Fans of 40 faces: one nearly flat, one a steep cone, one with a fold on one side.
         for (c, (height, fold)) in [(0.05f32, 0.0f32), (3.0, 0.0), (0.05, 2.0)]

@@ -134,22 +134,7 @@ mod tests {
     /// one thread's worth of faces.
     #[test]
     fn the_same_corners_as_the_general_pass() {
-        let n: i32 = 200;
-        let mut seed = 7u32;
-        let mut next = || {
-            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
-            (seed >> 8) as f32 / (1 << 24) as f32
-        };
-        let points: Vec<[f32; 3]> = (0..n * n)
-            .map(|k| [(k % n) as f32, next() * 1.2, (k / n) as f32])
-            .collect();
-        let mut index = Vec::new();
-        for i in 0..n - 1 {
-            for j in 0..n - 1 {
-                let (v, w) = (i * n + j, (i + 1) * n + j);
-                index.extend_from_slice(&[v, w, v + 1, -1, v + 1, w, w + 1, -1]);
-            }
-        }
+        let (points, index) = crate::faces::bumpy_grid(200, 7, 1.2);
         let mut with_unused = points.clone();
         with_unused.push([1e3, 1e3, 1e3]);
         let limits = Limits {
