@@ -32,7 +32,8 @@ pub(crate) struct Smoothing {
     /// and far apart in the face normals).
     offsets: Vec<u32>,
     faces: Vec<Around>,
-    /// Per entry of `faces`: where the point is among the face's corners (at most 255).
+    /// Per entry of `faces`: where the point is among the face's corners (saturating at 255:
+    /// only the triangles of `smooth_triangles` read it).
     corners: Vec<u8>,
     /// The point of each row.
     row_points: Vec<u32>,
