@@ -55,7 +55,18 @@ fn x3d_fixtures_convert_as_expected() {
         };
         let converted = vrml_x3d::convert(&document, &Options::default());
         for w in &converted.warnings {
-            failures.push(format!("{name}: conversion warns: {}", w.message));
+            // The one rename the converter warns about, as the fixture asks for it.
+            let expected = name.starts_with("rename-prototype")
+                && w.message.contains("is an X3D built-in node");
+            if !expected {
+                failures.push(format!("{name}: conversion warns: {}", w.message));
+            }
+        }
+        if name.starts_with("rename-prototype") && converted.warnings.len() != 1 {
+            failures.push(format!(
+                "{name}: {} warnings, 1 expected",
+                converted.warnings.len()
+            ));
         }
         let mut outputs = vec![(converted.x3d, "")];
         if name.starts_with("expand-") {

@@ -75,6 +75,20 @@ const KNOWN: &[(&str, &str, &str)] = &[
          warns): X_ITE's XML reader says so, its VRML reader does not",
     ),
     (
+        "docs/x3d/Polyline2DPROTO.wrl",
+        "incompatible as an IS mapping",
+        "a Script field IS-connected to a PROTO exposedField, which VRML97's Table 4.4 allows \
+         and Castle takes, X_ITE's readers refuse (the PROTO, named like X3D's Polyline2D, is \
+         written as Polyline2D_PROTO, so X_ITE no longer keeps its built-in instead)",
+    ),
+    (
+        "docs/x3d/CADGeometryPROTO.wrl",
+        "incompatible as an IS mapping",
+        "as Polyline2DPROTO.wrl: Script fields IS-connected to PROTO exposedFields, which X_ITE \
+         refuses; and X_ITE's XML reader tries the URLs of the EXTERNPROTO MetadataString (not \
+         in the corpus, and offline) where its VRML reader takes its built-in node",
+    ),
+    (
         "fountain.wrl",
         "EditableTransform",
         "the EXTERNPROTO's file (prototypes/useful_prototypes.x3dv) is not in the corpus, and \

@@ -64,6 +64,8 @@ pub(crate) fn convert<'s>(document: &syntax::Document<'s>, options: &Options) ->
 #[derive(Debug, Default)]
 struct Interface<'s> {
     members: Vec<Member<'s>>,
+    /// A PROTO written under another name (see [`names::prototype`]).
+    renamed: bool,
 }
 
 #[derive(Debug)]
@@ -82,6 +84,8 @@ struct Member<'s> {
 struct Def<'s> {
     type_name: &'s str,
     kind: NodeKind,
+    /// An instance of a renamed PROTO.
+    renamed: bool,
     /// The SFInt32 eventIns (and exposedFields) its body declares (a Script's): a ROUTE from
     /// `LOD.level_changed` to one of them means X3D's SFInt32 event, whose name stays.
     int_inputs: Vec<&'s str>,
@@ -270,10 +274,12 @@ impl<'s> Convert<'s> {
                 script_urls(value);
             }
         }
-        let iface = Rc::new(Interface { members });
+        let name = self.prototype_name(&proto.name);
+        let renamed = matches!(name, Cow::Owned(_));
+        let iface = Rc::new(Interface { members, renamed });
         self.frame().types.push((proto.name.text, iface));
         Proto {
-            name: Cow::Borrowed(proto.name.text),
+            name,
             interface,
             body,
         }
@@ -292,9 +298,15 @@ impl<'s> Convert<'s> {
             Value::Strings(urls) => urls,
             _ => Vec::new(),
         };
-        self.frame()
-            .types
-            .push((extern_proto.name.text, Rc::new(Interface { members })));
+        self.frame().types.push((
+            extern_proto.name.text,
+            Rc::new(Interface {
+                members,
+                renamed: false,
+            }),
+        ));
+        // Not renamed: when its URL cannot be read, browsers (Castle) take the built-in node of
+        // that name, which is how VRML97 files stand in for X3D nodes (white_dune's).
         ExternProto {
             name: Cow::Borrowed(extern_proto.name.text),
             interface,
@@ -355,12 +367,16 @@ impl<'s> Convert<'s> {
                     Def {
                         type_name: "Group",
                         kind: NodeKind::Builtin,
+                        renamed: false,
                         int_inputs: Vec::new(),
                     }
                 });
                 NodeRef::Use {
                     name: Cow::Borrowed(name.text),
-                    type_name: Cow::Borrowed(def.type_name),
+                    type_name: match def.renamed {
+                        true => names::prototype(def.type_name),
+                        false => Cow::Borrowed(def.type_name),
+                    },
                     kind: def.kind,
                 }
             }
@@ -385,11 +401,13 @@ impl<'s> Convert<'s> {
                         _ => None,
                     })
                     .collect();
+                let renamed = self.renamed(node.type_name());
                 self.frame().defs.insert(
                     name.text,
                     Def {
                         type_name: node.type_name(),
                         kind,
+                        renamed,
                         int_inputs,
                     },
                 );
@@ -404,6 +422,11 @@ impl<'s> Convert<'s> {
                 NodeRef::Node(Box::new(node))
             }
         }
+    }
+
+    /// Whether `type_name` is a PROTO written under another name.
+    fn renamed(&self, type_name: &str) -> bool {
+        matches!(self.lookup(type_name), Type::Proto(iface) if iface.renamed)
     }
 
     fn kind(&self, type_name: &str) -> NodeKind {
@@ -457,11 +480,28 @@ impl<'s> Convert<'s> {
             }
         }
         Node {
-            type_name: Cow::Borrowed(type_name),
+            type_name: match &ty {
+                Type::Proto(iface) if iface.renamed => names::prototype(type_name),
+                _ => Cow::Borrowed(type_name),
+            },
             kind,
             def: def.map(Cow::Borrowed),
             items,
         }
+    }
+
+    /// The name a prototype is written under ([`names::prototype`]), with a warning when it is
+    /// not its own.
+    fn prototype_name(&mut self, name: &Token<'s>) -> Cow<'s, str> {
+        let written = names::prototype(name.text);
+        if let Cow::Owned(new) = &written {
+            let message = format!(
+                "`{}` is an X3D built-in node, which a prototype cannot replace in X3D: written as `{new}`, with its instances",
+                name.text
+            );
+            self.warn(Code::X3d, name, message);
+        }
+        written
     }
 
     fn unknown_type(&mut self, type_name: &Token<'_>) {
