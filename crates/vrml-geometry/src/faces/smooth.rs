@@ -168,8 +168,12 @@ impl Smoothing {
             let around = &faces[offsets[row] as usize..offsets[row + 1] as usize];
             // The dot product is symmetric: each unordered pair once.
             let pairs = around.len() * around.len().saturating_sub(1) / 2;
-            let smooth = Vec3::from(*m) != Vec3::ZERO
-                && pairs <= work
+            // Charged whether or not a pair fails (the failing pair may be the last).
+            let tested = Vec3::from(*m) != Vec3::ZERO && pairs <= work;
+            if tested {
+                work -= pairs;
+            }
+            let smooth = tested
                 && around.iter().enumerate().all(|(i, f)| {
                     let n_f = Vec3::from(f.normal);
                     around[i + 1..]
@@ -177,7 +181,6 @@ impl Smoothing {
                         .all(|g| g.face == f.face || n_f.dot(Vec3::from(g.normal)) > cos)
                 });
             if smooth {
-                work -= pairs;
                 *r = NONE;
             } else {
                 *m = [0.0; 3];
@@ -336,7 +339,15 @@ mod tests {
                 clean: pass.clean,
                 triangles: false,
             };
-            let s = Smoothing::new(&p, &kept, usize::MAX);
+            let start = usize::MAX / 2;
+            let s = Smoothing::new(&p, &kept, start);
+            // Every pair test is charged, a failed one too: at least each crease row's pairs.
+            let charged: usize = (0..s.rows())
+                .map(|r| s.row_at(r).1)
+                .filter(|row| row.iter().map(|g| Vec3::from(g.normal)).sum::<Vec3>() != Vec3::ZERO)
+                .map(|row| row.len() * (row.len() - 1) / 2)
+                .sum();
+            assert!(start - s.work_left >= charged, "crease {crease}");
             // The faces around each point, with one entry per corner, in face order.
             let mut around: Vec<Vec<usize>> = vec![Vec::new(); points.len()];
             kept.each_points(&mut Vec::new(), |f, vs| {
