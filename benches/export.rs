@@ -17,34 +17,6 @@ use vrml_export::gltf::{self, Container};
 
 mod common;
 
-/// A side × side heightfield as an IndexedFaceSet of triangles (`a c b -1 b c d -1`).
-fn heightfield(side: usize) -> String {
-    let mut text = String::from(
-        "#VRML V2.0 utf8\nShape { appearance Appearance { material Material { diffuseColor 1 1 1 } }\n geometry IndexedFaceSet { solid FALSE creaseAngle 1.2 coord Coordinate { point [\n",
-    );
-    for j in 0..side {
-        for i in 0..side {
-            let h = ((i.wrapping_mul(2654435761) ^ j.wrapping_mul(40503)) % 1000) as f32 / 500.0;
-            text += &format!(
-                "{} {} {},\n",
-                i as f32 * 0.02,
-                h * 0.05 + (i as f32 * 0.01).sin(),
-                j as f32 * 0.02
-            );
-        }
-    }
-    text += "] }\ncoordIndex [\n";
-    for j in 0..side - 1 {
-        for i in 0..side - 1 {
-            let a = i + j * side;
-            let (b, c, d) = (a + 1, a + side, a + side + 1);
-            text += &format!("{a} {c} {b} -1 {b} {c} {d} -1\n");
-        }
-    }
-    text += "] } }\n";
-    text
-}
-
 fn scene(text: &str) -> vrml_runtime::Scene {
     let document = vrml_parser::parse(text).expect("parses");
     vrml_runtime::resolve(&document, &vrml_runtime::Options::default())
@@ -68,7 +40,7 @@ fn writer(c: &mut Criterion) {
         .map(|k| format!("Transform {{ translation {k} 0 0 children Shape {{ appearance USE A geometry Sphere {{ radius {} }} }} }}\n", 1.0 + k as f32 * 0.01))
         .collect();
     let cases = [
-        ("heightfield_1m", heightfield(1000)),
+        ("heightfield_1m", common::heightfield(1000, 1.2, false)),
         (
             "spheres_100_textured",
             format!(
@@ -97,7 +69,7 @@ fn writer(c: &mut Criterion) {
 fn stages(c: &mut Criterion) {
     let mut group = c.benchmark_group("stages");
     common::configure(&mut group, 10);
-    let text = heightfield(1000);
+    let text = common::heightfield(1000, 1.2, false);
     group.throughput(Throughput::Bytes(text.len() as u64));
     group.bench_function("check", |b| b.iter(|| scene(black_box(&text))));
     let s = scene(&text);

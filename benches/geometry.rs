@@ -11,39 +11,6 @@ use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_m
 
 mod common;
 
-/// A side x side heightfield as an IndexedFaceSet of triangles (`a c b -1 b c d -1`).
-fn heightfield(side: usize, crease: f32, quads: bool) -> String {
-    let mut text = format!(
-        "#VRML V2.0 utf8\nShape {{ geometry IndexedFaceSet {{ creaseAngle {crease} coord Coordinate {{ point [\n"
-    );
-    for j in 0..side {
-        for i in 0..side {
-            // A deterministic bumpy surface: a hash of the grid position.
-            let h = ((i.wrapping_mul(2654435761) ^ j.wrapping_mul(40503)) % 1000) as f32 / 500.0;
-            text += &format!(
-                "{} {} {},\n",
-                i as f32 * 0.02,
-                h * 0.05 + (i as f32 * 0.01).sin(),
-                j as f32 * 0.02
-            );
-        }
-    }
-    text += "] }\ncoordIndex [\n";
-    for j in 0..side - 1 {
-        for i in 0..side - 1 {
-            let a = i + j * side;
-            let (b, c, d) = (a + 1, a + side, a + side + 1);
-            if quads {
-                text += &format!("{a} {c} {d} {b} -1\n");
-            } else {
-                text += &format!("{a} {c} {b} -1 {b} {c} {d} -1\n");
-            }
-        }
-    }
-    text += "] } }\n";
-    text
-}
-
 fn scene(text: &str) -> vrml_runtime::Scene {
     let document = vrml_parser::parse(text).expect("parses");
     vrml_runtime::resolve(&document, &vrml_runtime::Options::default())
@@ -58,21 +25,24 @@ fn tessellate(c: &mut Criterion) {
     let mut cases: Vec<(String, String)> = vec![
         (
             "ifs_triangles_smooth_100k".into(),
-            heightfield(317, 1.2, false),
+            common::heightfield(317, 1.2, false),
         ),
         (
             "ifs_triangles_smooth_1m".into(),
-            heightfield(1000, 1.2, false),
+            common::heightfield(1000, 1.2, false),
         ),
         (
             "ifs_triangles_flat_1m".into(),
-            heightfield(1000, 0.0, false),
+            common::heightfield(1000, 0.0, false),
         ),
         (
             "ifs_triangles_all_smooth_1m".into(),
-            heightfield(1000, 3.2, false),
+            common::heightfield(1000, 3.2, false),
         ),
-        ("ifs_quads_smooth_1m".into(), heightfield(1000, 1.2, true)),
+        (
+            "ifs_quads_smooth_1m".into(),
+            common::heightfield(1000, 1.2, true),
+        ),
     ];
     let heights: String = (0..1000 * 1000)
         .map(|k| format!("{} ", (k % 37) as f32 * 0.01))
