@@ -11,9 +11,7 @@ use super::{Count, cores};
 use crate::mesh::Vertices;
 use glam::Vec3;
 
-/// How many vertices of one crease point are compared before a new one is made regardless
-/// (as in `weld`).
-const CHAIN: usize = 12;
+use super::weld::CHAIN;
 
 /// The vertices and triangles (wound for `ccw`) of a mesh whose faces are triangles as
 /// `Kept::triangles` says, and whose points are all used.

@@ -6,7 +6,7 @@ use crate::mesh::Vertices;
 
 /// How many vertices of one point are compared before a new one is made regardless (a point
 /// with hundreds of differing corners, e.g. a flat-shaded fan centre, must not cost a square).
-const CHAIN: usize = 12;
+pub(crate) const CHAIN: usize = 12;
 
 const NONE: u32 = u32::MAX;
 
