@@ -209,34 +209,10 @@ fn files(root: &Path) -> Vec<String> {
         .into_iter()
         .filter(|e| e.expect == "valid" || common::X3D_CONTENT.contains(&e.path.as_str()))
         .map(|e| e.path)
-        .filter(|path| resolve(root, path).is_some_and(|(_, result)| result.is_ok()))
+        .filter(|path| {
+            common::resolve_with(root, path, true).is_some_and(|(_, result)| result.is_ok())
+        })
         .collect()
-}
-
-/// `common::resolve` with `allow_x3d`.
-fn resolve(
-    root: &Path,
-    path: &str,
-) -> Option<(
-    String,
-    Result<vrml_runtime::Resolved, vrml_runtime::ResolveError>,
-)> {
-    let raw = std::fs::read(root.join(path)).ok()?;
-    let text = vrml_parser::decode(&raw, &vrml_parser::Options::default())
-        .ok()?
-        .text
-        .into_owned();
-    let document = vrml_parser::parse(&text).ok()?;
-    let loader = vrml_runtime::FileLoader::new(root.to_path_buf());
-    let location = root.join(path).to_string_lossy().into_owned();
-    let options = vrml_runtime::Options {
-        loader: Some(&loader),
-        location: &location,
-        allow_x3d: true,
-        ..vrml_runtime::Options::default()
-    };
-    let result = vrml_runtime::resolve(&document, &options);
-    Some((text, result))
 }
 
 /// A folder for the outputs of `corpus/rel`: the same relative place in `mirror`, whose folders
@@ -410,7 +386,7 @@ fn check(root: &Path, rel: &str, dir: &Path, peers: &Peers) -> Outcome {
         path: rel.to_string(),
         ..Outcome::default()
     };
-    let Some((text, Ok(_))) = resolve(root, rel) else {
+    let Some((text, Ok(_))) = common::resolve_with(root, rel, true) else {
         outcome.problems.push("does not resolve".into());
         return outcome;
     };
