@@ -34,7 +34,8 @@ pub(crate) fn indexed_line_set(job: &mut Job) -> Result<Built, crate::Error> {
     }
     // Segments are at most the indices: checked before anything is built.
     job.fits(index.len().saturating_sub(1))?;
-    let mut weld = Weld::new(points.len(), color.is_some(), false);
+    // A vertex per index at most.
+    let mut weld = Weld::new(points.len(), index.len(), color.is_some(), false);
     let mut segments: Vec<[u32; 2]> = Vec::new();
     let (mut separators, mut out_of_range, mut single) =
         (Count::default(), Count::default(), Count::default());

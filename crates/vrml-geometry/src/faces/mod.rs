@@ -392,6 +392,9 @@ fn build(
         && s.unused == 0
     {
         let s = smoothing.expect("smoothing");
+        // The crease rows carry the normals they need: the face normals' memory can hold
+        // the triangles instead of fresh pages.
+        drop(face_normals);
         let built = smooth_triangles::build(points, index, p.ccw, s, &mut problems.smoothing);
         return Ok(built);
     }
@@ -399,8 +402,17 @@ fn build(
     let box_axes = box_mapping(lo, hi);
 
     // Pass 3: corners to vertices, faces to triangles.
+    // The most vertices there can be: one per corner (every separator but perhaps a last
+    // one ends a face), or, smoothed without colours or texture coordinates, one per point
+    // but for the crease points, which have at most one per corner of theirs.
+    let corners = index.len().saturating_sub(faces) + 1;
+    let most = match (&smoothing, plain) {
+        (Some(s), true) => (points.len() - s.rows() + s.listed()).min(corners),
+        _ => corners,
+    };
     let mut weld = Weld::new(
         points.len(),
+        most,
         p.color.is_some(),
         !matches!(p.tex_coord, TexCoord::None),
     );

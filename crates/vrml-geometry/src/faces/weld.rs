@@ -20,11 +20,13 @@ pub(crate) struct Weld {
 }
 
 impl Weld {
-    pub fn new(points: usize, colors: bool, tex: bool) -> Weld {
-        // Smooth meshes have about one vertex per point, creases and seams a few more: room
-        // for a quarter more avoids doubling a big array for the last few (the spare room is
-        // given back in `finish`).
-        let capacity = points.saturating_add(points / 4).min(1 << 24);
+    /// A weld of `points` points into at most `most` vertices (one per corner at most, or a
+    /// tighter bound the caller knows). The arrays are reserved whole: a big one is never
+    /// copied as it grows (which would hold the old and the new array at once), and the room
+    /// no vertex takes costs address space only, since only the pages written are ever
+    /// touched; `finish` gives it back.
+    pub fn new(points: usize, most: usize, colors: bool, tex: bool) -> Weld {
+        let capacity = most;
         Weld {
             head: vec![NONE; points],
             next: Vec::with_capacity(capacity),
