@@ -4,13 +4,15 @@
 //! Exit codes, for every subcommand: 0 when all is well (warnings allowed), 1 when an input has
 //! an error, 2 on a usage or I/O error.
 
-#![forbid(unsafe_code)]
+// One `unsafe` call, in `malloc` (the allocator's setting); nothing else may use it.
+#![deny(unsafe_code)]
 
 mod check;
 mod convert;
 mod expand;
 mod fmt;
 mod io;
+mod malloc;
 mod mountain;
 mod render;
 mod report;
@@ -113,6 +115,7 @@ pub enum Outcome {
 }
 
 fn main() -> ExitCode {
+    malloc::keep_freed_memory();
     let cli = Cli::parse();
     let outcome = match cli.command {
         Command::Check(args) => check::run(&args),
