@@ -153,19 +153,21 @@ impl Smoothing {
             });
         }
         // Every pair closer than the crease angle: every corner sums all the faces, which is
-        // the mean (the same sum in the same order). Only the other points keep their rows.
+        // the mean (the same sum in the same order). Only the other points keep their rows,
+        // moved down in place over the rows let go of (a kept row never lands past where it
+        // was read), so the rows cost no second array.
         let cos = p.crease_angle.cos();
         let mut work = work;
         let mut kept_offsets = vec![0u32];
-        let mut kept_faces = Vec::new();
-        let mut kept_corners = Vec::new();
+        let mut kept = 0usize;
         let mut row_points = Vec::new();
         for (v, (m, r)) in means.iter_mut().zip(&mut rows).enumerate() {
             if *r == NONE {
                 continue;
             }
             let row = *r as usize;
-            let around = &faces[offsets[row] as usize..offsets[row + 1] as usize];
+            let range = offsets[row] as usize..offsets[row + 1] as usize;
+            let around = &faces[range.clone()];
             // The dot product is symmetric: each unordered pair once.
             let pairs = around.len() * around.len().saturating_sub(1) / 2;
             // Charged whether or not a pair fails (the failing pair may be the last).
@@ -185,20 +187,25 @@ impl Smoothing {
             } else {
                 *m = [0.0; 3];
                 *r = (kept_offsets.len() - 1) as u32;
-                kept_faces.extend_from_slice(around);
-                kept_corners
-                    .extend_from_slice(&corners[offsets[row] as usize..offsets[row + 1] as usize]);
-                kept_offsets.push(kept_faces.len() as u32);
+                let len = range.len();
+                faces.copy_within(range.clone(), kept);
+                corners.copy_within(range, kept);
+                kept += len;
+                kept_offsets.push(kept as u32);
                 row_points.push(v as u32);
             }
         }
+        faces.truncate(kept);
+        faces.shrink_to_fit();
+        corners.truncate(kept);
+        corners.shrink_to_fit();
         Smoothing {
             cos,
             means,
             rows,
             offsets: kept_offsets,
-            faces: kept_faces,
-            corners: kept_corners,
+            faces,
+            corners,
             row_points,
             unused,
             work_left: work,
