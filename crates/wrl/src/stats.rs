@@ -74,14 +74,6 @@ pub fn run(args: &Args) -> Outcome {
             return Outcome::Errors;
         }
     };
-    if !tessellation.warnings.is_empty() {
-        let text = released.text(&input, &options);
-        reporter.report(
-            (&input.name, &text),
-            &resolved.sources,
-            &tessellation.warnings,
-        );
-    }
     let warnings =
         found_count + resolved.warnings.len() + inlined.len() + tessellation.warnings.len();
     let text = if args.json {
@@ -89,6 +81,19 @@ pub fn run(args: &Args) -> Outcome {
     } else {
         human(&input.name, &resolved.scene, &tessellation, warnings)
     };
+    // The warnings may read the input again: the meshes are let go of first, so that a big
+    // file's text and meshes are not held at once.
+    let mut tessellation = tessellation;
+    let tessellation_warnings = std::mem::take(&mut tessellation.warnings);
+    drop(tessellation);
+    if !tessellation_warnings.is_empty() {
+        let source = released.text(&input, &options);
+        reporter.report(
+            (&input.name, &source),
+            &resolved.sources,
+            &tessellation_warnings,
+        );
+    }
     match Output::plain(None).write(&text) {
         Ok(()) => Outcome::Clean,
         Err(outcome) => outcome,
