@@ -4,12 +4,15 @@
 //! 32 MiB) with a mapping of its own, and unmaps it when it is freed. A big file's arrays are
 //! far above that: the text of a 75 MB mesh is unmapped when `convert` lets go of it, and the
 //! face normals, smoothing sums and triangles made next fault in fresh pages instead, about
-//! 2 µs a page on the VMs this project is measured on (20,000 pages here). With mmap off, big
-//! allocations come from the heap like small ones, and freed memory stays there for the next
-//! allocation: the conversion of that mesh faults 38 k pages instead of 57 k, and its peak
-//! memory is unchanged (the freed text is what the meshes reuse). A process of this tool is
-//! one run over its inputs, so memory not handed back to the kernel before it exits costs
-//! nothing; the libraries leave the allocator alone, for the programs that embed them.
+//! 2 µs a page on the VMs this project is measured on. With mmap off, big allocations come
+//! from the heap like small ones, and freed memory stays there for the next allocation: the
+//! `.glb` conversion of that mesh faults 38 k pages instead of 63 k and peaks at 136 MB
+//! instead of 151 (the check's own peak). The price: memory freed in the middle of the heap
+//! stays with the process until it is reused, so where the meshes outgrow the freed text
+//! the peak rises (a 157 MB mesh: 348 to 405 MB, 2.6× the input; 321 MB: 839 to 1035 MB, 3.2×;
+//! the README's geometry section has the figures). A process of this tool is one run over its
+//! inputs, so memory kept until it exits costs nothing more; the libraries leave the
+//! allocator alone, for the programs that embed them.
 
 /// Serve every allocation from the heap (glibc's `M_MMAP_MAX` = 0). Called first in `main`,
 /// before any thread exists. Elsewhere (musl, macOS, Windows) the allocator is left as it is.
