@@ -47,7 +47,9 @@
 //!   [`Tessellation::skipped`].
 //! * Billboard does not turn toward a viewer; LOD picks level 0 unless [`Options::viewer`]
 //!   is set.
-//! * Texture images are not read: ImageTexture and MovieTexture give their URLs.
+//! * [`tessellate`] reads no texture image: ImageTexture and MovieTexture give their URLs.
+//!   [`image`] decodes the files a caller reads (PNG, JPEG, GIF) and PixelTexture's SFImage,
+//!   with the component counts of 4.6.11.2, for every consumer alike.
 //! * Threads: a large IndexedFaceSet's face normals are split across the cores (at most 8),
 //!   and so are the triangles of the usual big mesh (triangles, smoothed, no colours or
 //!   texture coordinates: each point is then one vertex, in point order); the output is the
@@ -64,6 +66,7 @@ mod extrusion;
 mod faces;
 mod fields;
 mod geometry;
+pub mod image;
 mod indexed_face_set;
 mod lines;
 mod mesh;

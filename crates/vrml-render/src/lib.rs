@@ -32,8 +32,9 @@
 //!   specular, emissive and shininess; Color replacing the diffuse colour; unlit shapes when
 //!   there is no Material (Table 4.5); two-sided lighting for `solid FALSE`.
 //! * Textures (Tables 4.5 and 4.6 by component count): ImageTexture PNG, JPEG and GIF (which
-//!   4.6.11.2 recommends) read through the sandboxed [`Loader`] and decoded by the `png`,
-//!   `zune-jpeg` and `gif` crates, PixelTexture, TextureTransform, repeat and clamp, bilinear
+//!   4.6.11.2 recommends) read through the sandboxed [`Loader`] and decoded by
+//!   `vrml_geometry::image` (the `png`, `zune-jpeg` and `gif` crates; the glTF writer reads
+//!   every file the same way), PixelTexture, TextureTransform, repeat and clamp, bilinear
 //!   filtering, and mipmaps (trilinear) where a texture is seen smaller than its texels.
 //! * Transparency (Material and texture alpha) blended back to front, by triangle, over the
 //!   opaque picture; lines and points unlit, in their Color, the emissiveColor, or white.

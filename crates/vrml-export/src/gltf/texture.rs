@@ -1,7 +1,8 @@
 //! Textures, embedded in the buffer: ImageTexture files read through [`Options::loader`]
 //! (PNG and JPEG bytes as they are, recognised by their first bytes; GIF decoded and written
 //! as PNG; anything else, or a file that cannot be read, is a warning and the shape is
-//! untextured, 6.22), PixelTexture written as PNG (its SFImage is bottom row first with the
+//! untextured, 6.22; the component count that picks the material mapping is
+//! `vrml_geometry::image`'s, as in the renderer), PixelTexture written as PNG (its SFImage is bottom row first with the
 //! components from the high byte, 5.5; glTF images are top row first), `repeatS` / `repeatT`
 //! as the sampler's wrap modes, and TextureTransform (6.49) as `KHR_texture_transform`.
 //!
@@ -20,7 +21,7 @@ use glam::{Mat3, Vec2, Vec3};
 use gltf_json as json;
 use json::texture::{MagFilter, MinFilter, WrappingMode};
 use json::validation::Checked::Valid;
-use std::io::Cursor;
+use vrml_geometry::image::{self, Format, TextureImage};
 use vrml_geometry::{AppearanceId, TextureSource, TextureTransform};
 use vrml_parser::Code;
 use vrml_runtime::{Image, NodeId};
@@ -133,11 +134,7 @@ impl Builder<'_> {
         }
         let image = match &t.source {
             TextureSource::Image { url } => self.image_file(t.node, url),
-            TextureSource::Pixel(image) => pixel_texture(image).map(|bytes| Encoded {
-                bytes,
-                mime: "image/png",
-                components: image.components as u8,
-            }),
+            TextureSource::Pixel(pixels) => pixel_texture(pixels),
             TextureSource::Movie { .. } => {
                 self.warn(
                     t.node,
@@ -236,7 +233,7 @@ impl Builder<'_> {
 }
 
 /// An image ready to embed.
-struct Encoded {
+pub(super) struct Encoded {
     bytes: Vec<u8>,
     mime: &'static str,
     components: u8,
@@ -247,174 +244,60 @@ fn quoted(urls: &[String]) -> String {
     format!("[{}]", list.join(", "))
 }
 
-/// A file's bytes as an image glTF carries: PNG and JPEG as they are, GIF re-encoded as PNG.
+/// A file's bytes as an image glTF carries: PNG and JPEG as they are, GIF (which glTF does not
+/// take) decoded and written as PNG. The component count is `vrml_geometry::image`'s, the one
+/// the renderer draws with.
 fn encoded(bytes: Vec<u8>, max_pixels: u64) -> Result<Encoded, String> {
-    let check = |w: u64, h: u64| {
-        if w == 0 || h == 0 {
-            Err("the image is empty".to_string())
-        } else if w * h > max_pixels {
-            Err(format!(
-                "the image has {w} x {h} pixels, more than the limit of {max_pixels} (Options::max_texture_pixels)"
-            ))
-        } else {
-            Ok(())
-        }
-    };
-    if bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
-        // IHDR comes first: width, height, bit depth, colour type.
-        if bytes.len() < 26 || &bytes[12..16] != b"IHDR" {
-            return Err("bad PNG: no IHDR chunk first".into());
-        }
-        let be =
-            |i: usize| u32::from_be_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]);
-        check(be(16) as u64, be(20) as u64)?;
-        // 4.6.11.2: a tRNS chunk (before the image data) counts as alpha.
-        let alpha = png_has_trns(&bytes);
-        let components = match bytes[25] {
-            0 => 1 + alpha as u8,
-            4 => 2,
-            6 => 4,
-            _ => 3 + alpha as u8, // RGB, palette
-        };
-        Ok(Encoded {
-            bytes,
+    if Format::of(&bytes) == Some(Format::Gif) {
+        let decoded = image::decode(&bytes, max_pixels)?;
+        return Ok(Encoded {
+            bytes: png_of(&decoded)?,
             mime: "image/png",
-            components,
-        })
-    } else if bytes.starts_with(&[0xFF, 0xD8, 0xFF]) {
-        let (components, width, height) = jpeg_frame(&bytes).ok_or("bad JPEG: no frame header")?;
-        check(width as u64, height as u64)?;
-        Ok(Encoded {
-            components,
-            bytes,
-            mime: "image/jpeg",
-        })
-    } else if bytes.starts_with(b"GIF8") {
-        gif_as_png(&bytes, check)
-    } else {
-        Err("not a PNG, JPEG or GIF image".into())
+            components: decoded.components,
+        });
     }
-}
-
-/// Whether a PNG has a tRNS chunk before its image data.
-fn png_has_trns(bytes: &[u8]) -> bool {
-    let mut i = 8;
-    while i + 8 <= bytes.len() {
-        let len = u32::from_be_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]) as usize;
-        match &bytes[i + 4..i + 8] {
-            b"tRNS" => return true,
-            b"IDAT" | b"IEND" => return false,
-            _ => i = i.saturating_add(12).saturating_add(len),
-        }
-    }
-    false
-}
-
-/// A JPEG's frame header: components (1 for greyscale, else 3), width and height.
-fn jpeg_frame(bytes: &[u8]) -> Option<(u8, u16, u16)> {
-    let mut i = 2;
-    while i + 9 < bytes.len() {
-        if bytes[i] != 0xFF {
-            return None;
-        }
-        let marker = bytes[i + 1];
-        let len = u16::from_be_bytes([bytes[i + 2], bytes[i + 3]]) as usize;
-        // SOF0..SOF15, except DHT (C4), JPG (C8) and DAC (CC): length, precision, height,
-        // width, components.
-        if (0xC0..=0xCF).contains(&marker) && !matches!(marker, 0xC4 | 0xC8 | 0xCC) {
-            let height = u16::from_be_bytes([bytes[i + 5], bytes[i + 6]]);
-            let width = u16::from_be_bytes([bytes[i + 7], bytes[i + 8]]);
-            return Some((if bytes[i + 9] == 1 { 1 } else { 3 }, width, height));
-        }
-        i += 2 + len;
-    }
-    None
-}
-
-fn gif_as_png(
-    bytes: &[u8],
-    check: impl Fn(u64, u64) -> Result<(), String>,
-) -> Result<Encoded, String> {
-    let mut options = gif::DecodeOptions::new();
-    options.set_color_output(gif::ColorOutput::RGBA);
-    let bad = |e: gif::DecodingError| format!("bad GIF: {e}");
-    let mut decoder = options.read_info(Cursor::new(bytes)).map_err(bad)?;
-    let (width, height) = (decoder.width() as usize, decoder.height() as usize);
-    check(width as u64, height as u64)?;
-    let frame = decoder
-        .read_next_frame()
-        .map_err(bad)?
-        .ok_or("bad GIF: no image in it")?;
-    // The first frame may cover part of the screen; the rest is transparent.
-    let mut rgba = vec![0u8; width * height * 4];
-    let (fw, fh) = (frame.width as usize, frame.height as usize);
-    for (i, p) in frame.buffer.chunks_exact(4).enumerate().take(fw * fh) {
-        let (x, y) = (frame.left as usize + i % fw, frame.top as usize + i / fw);
-        if x < width && y < height {
-            let at = (y * width + x) * 4;
-            rgba[at..at + 4].copy_from_slice(p);
-        }
-    }
-    let alpha = rgba.chunks_exact(4).any(|p| p[3] < 255);
-    let grey = rgba.chunks_exact(4).all(|p| p[0] == p[1] && p[1] == p[2]);
-    let components = match (grey, alpha) {
-        (true, false) => 1,
-        (true, true) => 2,
-        (false, false) => 3,
-        (false, true) => 4,
-    };
+    let header = image::header(&bytes, max_pixels)?;
     Ok(Encoded {
-        bytes: png_rgba(width as u32, height as u32, &rgba)?,
-        mime: "image/png",
-        components,
+        bytes,
+        mime: header.format.mime(),
+        components: header.components,
     })
 }
 
-fn png_rgba(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>, String> {
-    encode_png(width, height, png::ColorType::Rgba, rgba)
-}
-
-fn encode_png(
-    width: u32,
-    height: u32,
-    color: png::ColorType,
-    data: &[u8],
-) -> Result<Vec<u8>, String> {
+/// A decoded image as a PNG file of its component count: rows top first (texture space is
+/// bottom row first, 4.6.11.1; glTF images top first), intensity as grey.
+fn png_of(image: &TextureImage) -> Result<Vec<u8>, String> {
+    let (color, channels): (png::ColorType, &[usize]) = match image.components {
+        1 => (png::ColorType::Grayscale, &[0]),
+        2 => (png::ColorType::GrayscaleAlpha, &[0, 3]),
+        3 => (png::ColorType::Rgb, &[0, 1, 2]),
+        _ => (png::ColorType::Rgba, &[0, 1, 2, 3]),
+    };
+    let w = image.width as usize;
+    let mut data = Vec::with_capacity(image.texels.len() * channels.len());
+    for row in image.texels.chunks_exact(w.max(1)).rev() {
+        for texel in row {
+            data.extend(channels.iter().map(|&c| texel[c]));
+        }
+    }
     let mut out = Vec::new();
-    let mut encoder = png::Encoder::new(&mut out, width, height);
+    let mut encoder = png::Encoder::new(&mut out, image.width, image.height);
     encoder.set_color(color);
     encoder.set_depth(png::BitDepth::Eight);
     let mut writer = encoder.write_header().map_err(|e| e.to_string())?;
-    writer.write_image_data(data).map_err(|e| e.to_string())?;
+    writer.write_image_data(&data).map_err(|e| e.to_string())?;
     writer.finish().map_err(|e| e.to_string())?;
     Ok(out)
 }
 
-/// A PixelTexture's SFImage as a PNG file: rows reversed (SFImage is bottom row first, 5.5),
-/// each pixel's components taken from the high byte down. `None` for the empty image.
-pub(super) fn pixel_texture(image: &Image) -> Option<Vec<u8>> {
-    let c = image.components as usize;
-    let (w, h) = (image.width as usize, image.height as usize);
-    if w == 0 || h == 0 || !(1..=4).contains(&c) {
-        return None;
-    }
-    let color = match c {
-        1 => png::ColorType::Grayscale,
-        2 => png::ColorType::GrayscaleAlpha,
-        3 => png::ColorType::Rgb,
-        _ => png::ColorType::Rgba,
-    };
-    let mut data = Vec::with_capacity(w * h * c);
-    for row in (0..h).rev() {
-        for x in 0..w {
-            // The resolver checks the pixel count; a short list gives black, never a panic.
-            let p = image.pixels.get(row * w + x).copied().unwrap_or(0);
-            for k in 0..c {
-                data.push((p >> (8 * (c - 1 - k))) as u8);
-            }
-        }
-    }
-    encode_png(image.width, image.height, color, &data).ok()
+/// A PixelTexture's SFImage as a PNG file with its component count; `None` for no image.
+pub(super) fn pixel_texture(pixels: &Image) -> Option<Encoded> {
+    let decoded = image::pixel_texture(pixels)?;
+    Some(Encoded {
+        bytes: png_of(&decoded).ok()?,
+        mime: "image/png",
+        components: decoded.components,
+    })
 }
 
 #[cfg(test)]
@@ -504,8 +387,10 @@ mod tests {
             components: 3,
             pixels: vec![0xFF0000, 0x00FF00, 0x0000FF, 0xFFFFFF],
         };
-        let png = pixel_texture(&image).unwrap();
-        let mut reader = png::Decoder::new(Cursor::new(png)).read_info().unwrap();
+        let png = pixel_texture(&image).unwrap().bytes;
+        let mut reader = png::Decoder::new(std::io::Cursor::new(png))
+            .read_info()
+            .unwrap();
         let mut buf = vec![0; reader.output_buffer_size().unwrap()];
         reader.next_frame(&mut buf).unwrap();
         assert_eq!(
@@ -543,7 +428,13 @@ mod tests {
         let e = encoded(gif, 100).ok().unwrap();
         assert_eq!((e.mime, e.components), ("image/png", 3));
         assert!(e.bytes.starts_with(b"\x89PNG"));
-        let big = encode_png(20, 20, png::ColorType::Rgb, &[0; 1200]).unwrap();
+        let big = png_of(&TextureImage {
+            width: 20,
+            height: 20,
+            components: 3,
+            texels: vec![[0; 4]; 400],
+        })
+        .unwrap();
         assert!(
             encoded(big, 100)
                 .err()

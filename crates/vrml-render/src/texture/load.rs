@@ -1,10 +1,11 @@
 //! Texture nodes into decoded textures, once per node (a USE'd texture is decoded once):
 //! ImageTexture through the sandboxed [`Loader`], PixelTexture from its SFImage.
 
-use super::{Texture, decode};
+use super::Texture;
 use std::collections::HashMap;
 use vrml_geometry::TextureSource;
-use vrml_runtime::{Image, Loader, Node, NodeId, Scene};
+use vrml_geometry::image;
+use vrml_runtime::{Loader, Node, NodeId, Scene};
 
 /// The textures of one render, decoded on first use.
 pub(crate) struct Textures<'a> {
@@ -49,7 +50,7 @@ impl<'a> Textures<'a> {
                 ("ImageTexture url", "the shape is drawn untextured"),
                 report,
             ),
-            TextureSource::Pixel(image) => pixel_texture(image),
+            TextureSource::Pixel(pixels) => image::pixel_texture(pixels).map(Texture::new),
             TextureSource::Movie { .. } => {
                 report(
                     node,
@@ -92,8 +93,8 @@ impl<'a> Textures<'a> {
         let mut reasons = Vec::new();
         for url in urls {
             match loader.load(location, url) {
-                Ok(loaded) => match decode(&loaded.bytes, self.max_pixels) {
-                    Ok(texture) => return Some(texture),
+                Ok(loaded) => match image::decode(&loaded.bytes, self.max_pixels) {
+                    Ok(decoded) => return Some(Texture::new(decoded)),
                     Err(why) => reasons.push(format!("`{url}`: {why}")),
                 },
                 Err(e) => reasons.push(e.to_string()),
@@ -113,60 +114,4 @@ impl<'a> Textures<'a> {
 fn quoted(urls: &[String]) -> String {
     let list: Vec<String> = urls.iter().map(|u| format!("\"{u}\"")).collect();
     format!("[{}]", list.join(", "))
-}
-
-/// A PixelTexture's SFImage (5.5): bottom row first, each pixel one integer with its
-/// components from the high byte down. `0 0 0` is no texture (6.33).
-pub(crate) fn pixel_texture(image: &Image) -> Option<Texture> {
-    let components = image.components;
-    if image.width == 0 || image.height == 0 || !(1..=4).contains(&components) {
-        return None;
-    }
-    let mut texels: Vec<[u8; 4]> = image
-        .pixels
-        .iter()
-        .map(|&p| {
-            let b = |i: u32| (p >> (8 * (components - 1 - i))) as u8;
-            match components {
-                1 => [b(0), b(0), b(0), 255],
-                2 => [b(0), b(0), b(0), b(1)],
-                3 => [b(0), b(1), b(2), 255],
-                _ => [b(0), b(1), b(2), b(3)],
-            }
-        })
-        .collect();
-    // The resolver checks the pixel count; a short list would leave black texels, no panic.
-    texels.resize(image.width as usize * image.height as usize, [0, 0, 0, 255]);
-    Some(Texture {
-        width: image.width,
-        height: image.height,
-        components: components as u8,
-        texels,
-        repeat_s: true,
-        repeat_t: true,
-    })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn pixel_texture_unpacks_each_component_count() {
-        let image = |components, pixels: Vec<u32>| Image {
-            width: pixels.len() as u32,
-            height: 1,
-            components,
-            pixels,
-        };
-        let t = pixel_texture(&image(1, vec![0x80])).unwrap();
-        assert_eq!((t.components, t.texels[0]), (1, [0x80, 0x80, 0x80, 255]));
-        let t = pixel_texture(&image(2, vec![0x80FF])).unwrap();
-        assert_eq!(t.texels[0], [0x80, 0x80, 0x80, 0xFF]);
-        let t = pixel_texture(&image(3, vec![0xFF8000])).unwrap();
-        assert_eq!(t.texels[0], [0xFF, 0x80, 0, 255]);
-        let t = pixel_texture(&image(4, vec![0xFF800040])).unwrap();
-        assert_eq!(t.texels[0], [0xFF, 0x80, 0, 0x40]);
-        assert!(pixel_texture(&Image::default()).is_none());
-    }
 }

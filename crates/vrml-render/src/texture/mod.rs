@@ -1,10 +1,8 @@
 //! Texture images (4.6.11, 6.22, 6.33): decoded into one form, sampled bilinearly with repeat or
 //! clamp (6.48 no, 4.6.11 and geometry.md 9.6).
 
-mod decode;
 mod load;
 
-pub(crate) use decode::decode;
 pub(crate) use load::Textures;
 
 use glam::{Vec2, Vec4};
@@ -29,6 +27,20 @@ pub struct Texture {
 }
 
 impl Texture {
+    /// A decoded image (`vrml_geometry::image`, which gives the renderer and the writers one
+    /// reading of every file), repeating in both directions; the caller sets the node's
+    /// `repeatS` / `repeatT`.
+    pub fn new(image: vrml_geometry::image::TextureImage) -> Texture {
+        Texture {
+            width: image.width,
+            height: image.height,
+            components: image.components,
+            texels: image.texels,
+            repeat_s: true,
+            repeat_t: true,
+        }
+    }
+
     /// Whether some texel is not opaque: the shapes it covers are drawn with blending.
     pub fn has_alpha(&self) -> bool {
         matches!(self.components, 2 | 4) && self.texels.iter().any(|t| t[3] < 255)
