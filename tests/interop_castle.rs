@@ -75,7 +75,7 @@ fn scenes() -> Vec<PathBuf> {
             // silently.
             let here = p.is_file();
             if !here {
-                println!("SKIPPED: {} is not there", p.display());
+                common::report(&format!("SKIPPED: {} is not there", p.display()));
             }
             here
         })
@@ -127,13 +127,7 @@ fn proto_scenes_render_the_same_before_and_after_expansion() {
         .args(["-c", "import numpy, PIL"])
         .output()
         .is_ok_and(|o| o.status.success());
-    let venv = std::env::var("HOME")
-        .map(|h| {
-            Path::new(&h)
-                .join(".cache/wrl-peers/venv/bin/python")
-                .is_file()
-        })
-        .unwrap_or(false);
+    let venv = wrl_test_support::peers_python().is_some();
     if !python_ok && !venv {
         common::report("SKIPPED: numpy and Pillow are missing; the render comparison did not run");
         return;

@@ -181,11 +181,7 @@ fn peers() -> Peers {
     };
     let castle = runs("tovrmlx3d", &["--version"]);
     let render = castle && runs("view3dscene", &["--version"]) && dir.join("render.sh").is_file();
-    let home = std::env::var("WRL_PEERS_HOME")
-        .map(PathBuf::from)
-        .unwrap_or_else(|_| {
-            PathBuf::from(std::env::var("HOME").unwrap_or_default()).join(".cache/wrl-peers")
-        });
+    let home = wrl_test_support::peers_home().unwrap_or_default();
     let xite = home.join("node/node_modules/x_ite-node").is_dir() && runs("node", &["--version"]);
     // X3D_CORPUS_PEERS=castle,xite runs only those (render needs castle too).
     let chosen = std::env::var("X3D_CORPUS_PEERS").ok();
@@ -361,13 +357,7 @@ fn castle(
 }
 
 fn same_picture(peers: &Peers, a: &Path, b: &Path) -> Result<(), String> {
-    let python = Path::new(&std::env::var("HOME").unwrap_or_default())
-        .join(".cache/wrl-peers/venv/bin/python");
-    let python = if python.is_file() {
-        python
-    } else {
-        PathBuf::from("python3")
-    };
+    let python = wrl_test_support::peers_python().unwrap_or_else(|| PathBuf::from("python3"));
     let out = Command::new(python)
         .arg(peers.dir.join("lib/imgdiff.py"))
         .arg(a)

@@ -3,46 +3,13 @@
 
 use std::path::{Path, PathBuf};
 
-/// Print a line that shows in the test run's output even when the harness captures output
-/// (it captures the print macros, not direct writes): corpus counts and skips must be seen.
-pub fn report(line: &str) {
-    use std::io::Write;
-    let _ = writeln!(std::io::stderr(), "{line}");
-}
+// Each test file uses some of these.
+#[allow(unused_imports)]
+pub use wrl_test_support::{Expect, expectations, report};
 
 /// The shared corpus, or `None` (with a message saying so) when it is absent.
 pub fn corpus() -> Option<PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/corpus");
-    if root.join("EXPECT.tsv").is_file() {
-        Some(root)
-    } else {
-        report("SKIPPED: ../shared/corpus is absent; the corpus tests did not run");
-        None
-    }
-}
-
-/// One row of `EXPECT.tsv`.
-pub struct Expect {
-    pub path: String,
-    pub expect: String,
-    pub reason: String,
-}
-
-/// The rows of `EXPECT.tsv`.
-pub fn expectations(root: &Path) -> Vec<Expect> {
-    let text = std::fs::read_to_string(root.join("EXPECT.tsv")).expect("EXPECT.tsv is readable");
-    text.lines()
-        .skip(1)
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| {
-            let mut cols = l.split('\t');
-            Expect {
-                path: cols.next().unwrap_or_default().to_string(),
-                expect: cols.next().unwrap_or_default().to_string(),
-                reason: cols.next().unwrap_or_default().to_string(),
-            }
-        })
-        .collect()
+    wrl_test_support::corpus("the corpus tests")
 }
 
 /// The significant tokens of VRML text after its first line, found by a tokenizer written

@@ -10,14 +10,9 @@
 
 mod gltf_common;
 
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use vrml_export::gltf::Container;
-
-fn report(line: &str) {
-    let _ = writeln!(std::io::stderr(), "{line}");
-}
 
 fn validator() -> Option<PathBuf> {
     let dir = std::env::var_os("WRL_GLTF_VALIDATOR")
@@ -34,14 +29,16 @@ fn validator() -> Option<PathBuf> {
         .join("node_modules/gltf-validator/package.json")
         .is_file()
     {
-        report(&format!(
+        wrl_test_support::report(&format!(
             "SKIPPED: the glTF validator is not in {} (run scripts/install-gltf-validator.sh)",
             dir.display()
         ));
         return None;
     }
     if Command::new("node").arg("--version").output().is_err() {
-        report("SKIPPED: node is not installed, so the glTF validator cannot run");
+        wrl_test_support::report(
+            "SKIPPED: node is not installed, so the glTF validator cannot run",
+        );
         return None;
     }
     Some(dir)
@@ -49,32 +46,21 @@ fn validator() -> Option<PathBuf> {
 
 #[test]
 fn corpus_glb_files_pass_the_khronos_validator() {
-    let corpus = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus");
-    if !corpus.join("EXPECT.tsv").is_file() {
-        report("SKIPPED: ../shared/corpus is absent; the glTF validator test did not run");
+    let Some(corpus) = wrl_test_support::corpus("the glTF validator test") else {
         return;
-    }
+    };
     let Some(validator) = validator() else { return };
     let sample: usize = std::env::var("WRL_GLTF_SAMPLE")
         .ok()
         .and_then(|v| v.parse().ok())
         .unwrap_or(1)
         .max(1);
-    let expect = std::fs::read_to_string(corpus.join("EXPECT.tsv")).unwrap();
-    let valid: Vec<&str> = expect
-        .lines()
-        .skip(1)
-        .filter_map(|l| {
-            let mut cols = l.split('\t');
-            let path = cols.next()?;
-            matches!(cols.next()?, "valid" | "unknown-nodes").then_some(path)
-        })
-        .collect();
+    let valid = wrl_test_support::files(&corpus, &["valid", "unknown-nodes"]);
     let chosen: Vec<&str> = valid
         .iter()
         .enumerate()
         .filter(|(i, _)| i % sample == 0)
-        .map(|(_, p)| *p)
+        .map(|(_, p)| p.as_str())
         .collect();
     let out = tempfile::tempdir().unwrap();
     let loader = vrml_runtime::FileLoader::new(corpus.clone());
@@ -152,7 +138,7 @@ fn corpus_glb_files_pass_the_khronos_validator() {
         }
     }
     assert_eq!(checked, files.len(), "one report per file");
-    report(&format!(
+    wrl_test_support::report(&format!(
         "gltf validator: {checked} .glb and .gltf files of {} valid and unknown-nodes corpus files ({}), {not_converted} not converted (resolve/tessellate errors), {warnings} validator warnings {codes:?}, {} with errors",
         valid.len(),
         if sample == 1 {

@@ -28,11 +28,8 @@ fn render(render_sh: &Path, file: &Path, png: &Path) -> Option<i32> {
 
 #[test]
 fn view3dscene_draws_the_glb_of_corpus_scenes() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared");
-    let corpus = root.join("corpus");
-    let render_sh = root.join("peers/render.sh");
-    let Ok(expect) = std::fs::read_to_string(corpus.join("EXPECT.tsv")) else {
-        println!("SKIPPED: ../shared/corpus is absent");
+    let render_sh = wrl_test_support::shared().join("peers/render.sh");
+    let Some(corpus) = wrl_test_support::corpus("the view3dscene test of the .glb files") else {
         return;
     };
     let installed = Command::new("view3dscene")
@@ -40,8 +37,8 @@ fn view3dscene_draws_the_glb_of_corpus_scenes() {
         .output()
         .is_ok_and(|o| o.status.success());
     if !installed || !render_sh.is_file() {
-        println!(
-            "SKIPPED: view3dscene or ../shared/peers/render.sh is absent (../shared/peers/install.sh)"
+        wrl_test_support::report(
+            "SKIPPED: view3dscene or ../shared/peers/render.sh is absent (../shared/peers/install.sh)",
         );
         return;
     }
@@ -50,15 +47,7 @@ fn view3dscene_draws_the_glb_of_corpus_scenes() {
     } else {
         24
     };
-    let valid: Vec<&str> = expect
-        .lines()
-        .skip(1)
-        .filter_map(|l| {
-            let mut cols = l.split('\t');
-            let path = cols.next()?;
-            (cols.next()? == "valid").then_some(path)
-        })
-        .collect();
+    let valid = wrl_test_support::files(&corpus, &["valid"]);
     let out = tempfile::tempdir().unwrap();
     let loader = vrml_runtime::FileLoader::new(corpus.clone());
     let (mut drawn, mut not_compared, mut failures) = (0, 0, Vec::new());

@@ -368,24 +368,14 @@ fn glb_and_gltf_are_written() {
 /// by default (debug CI), all of them with `WRL_CONVERT_CORPUS=all`.
 #[test]
 fn corpus_stl_agrees_with_stats_and_ply_obj_convert() {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus");
-    let Ok(table) = std::fs::read_to_string(root.join("EXPECT.tsv")) else {
-        println!("SKIPPED: no corpus at {} (EXPECT.tsv)", root.display());
+    let Some(root) = wrl_test_support::corpus("the corpus conversion test") else {
         return;
     };
     let all = std::env::var("WRL_CONVERT_CORPUS").is_ok_and(|v| v == "all");
     let step = if all { 1 } else { 3 };
     let dir = folder("corpus");
     let (mut files, mut triangles, mut failures) = (0, 0u64, Vec::new());
-    let valid: Vec<&str> = table
-        .lines()
-        .skip(1)
-        .filter_map(|l| {
-            let mut cols = l.split('\t');
-            let path = cols.next()?;
-            (cols.next()? == "valid").then_some(path)
-        })
-        .collect();
+    let valid = wrl_test_support::files(&root, &["valid"]);
     for path in valid.iter().step_by(step) {
         let input = root.join(path).to_string_lossy().into_owned();
         let run = wrl(&["stats", "--json", &input]);

@@ -99,15 +99,9 @@ fn expand_inline_writes_one_self_contained_file() {
 fn expand_inline_draws_the_same_world() {
     let peers = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/peers");
     let render = peers.join("render.sh");
-    let home = std::env::var_os("WRL_PEERS_HOME")
-        .map(PathBuf::from)
-        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache/wrl-peers")));
-    let python = home
-        .map(|h| h.join("venv/bin/python"))
-        .filter(|p| p.is_file());
-    let (true, Some(python)) = (render.is_file(), python) else {
-        eprintln!(
-            "SKIPPED: ../shared/peers/render.sh or the peers' venv is absent (run install.sh)"
+    let (true, Some(python)) = (render.is_file(), wrl_test_support::peers_python()) else {
+        wrl_test_support::report(
+            "SKIPPED: ../shared/peers/render.sh or the peers' venv is absent (run install.sh)",
         );
         return;
     };
@@ -155,7 +149,9 @@ fn expand_inline_draws_the_same_world() {
     match picture(&twin.join("main.wrl"), &original) {
         (Some(0), _) => {}
         (code, err) => {
-            eprintln!("SKIPPED: render.sh could not draw the original ({code:?}): {err}");
+            wrl_test_support::report(&format!(
+                "SKIPPED: render.sh could not draw the original ({code:?}): {err}"
+            ));
             return;
         }
     }

@@ -16,7 +16,7 @@
 #[path = "../../../tests/common/mod.rs"]
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 use vrml_parser::{BodyElement, DeclarationInit, Document, Span};
 use vrml_runtime::{FieldValue, NodeKind, Scene};
@@ -25,15 +25,7 @@ use vrml_runtime::{FieldValue, NodeKind, Scene};
 const SAMPLE_BYTES: u64 = 100_000;
 
 fn corpus() -> Option<PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/corpus");
-    if root.join("EXPECT.tsv").is_file() {
-        Some(root)
-    } else {
-        common::report(
-            "SKIPPED: ../shared/corpus is absent; the `wrl set` corpus test did not run",
-        );
-        None
-    }
+    wrl_test_support::corpus("the `wrl set` corpus test")
 }
 
 /// The field chosen in one file.

@@ -202,15 +202,10 @@ fn a_generated_mesh_matches_an_independent_area_sum() {
 #[test]
 fn the_benchmark_mesh_matches_a_python_area_sum() {
     let peers = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/peers");
-    let home = std::env::var_os("WRL_PEERS_HOME")
-        .map(PathBuf::from)
-        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache/wrl-peers")));
-    let python = home
-        .map(|h| h.join("venv/bin/python"))
-        .filter(|p| p.is_file());
+    let python = wrl_test_support::peers_python();
     let (Some(python), true) = (python, peers.join("bench/gen_mesh.py").is_file()) else {
-        eprintln!(
-            "SKIPPED: the peers' venv or gen_mesh.py is absent (run ../shared/peers/install.sh)"
+        wrl_test_support::report(
+            "SKIPPED: the peers' venv or gen_mesh.py is absent (run ../shared/peers/install.sh)",
         );
         return;
     };

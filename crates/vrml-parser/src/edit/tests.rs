@@ -571,7 +571,9 @@ fn edits_of_the_same_bytes_are_refused() {
 fn the_readme_shows_the_example_the_docs_run() {
     let readme = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md");
     let Ok(readme) = std::fs::read_to_string(readme) else {
-        eprintln!("SKIPPED: no README.md two folders up");
+        // Written to stderr directly: the harness captures the print macros of a passing test.
+        use std::io::Write;
+        let _ = writeln!(std::io::stderr(), "SKIPPED: no README.md two folders up");
         return;
     };
     // The module docs' first code block, as rustdoc shows it (`## x` is shown as `# x`).
