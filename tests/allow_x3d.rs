@@ -437,7 +437,8 @@ fn corpus_x3d_content_resolves_with_the_switch() {
             }
         };
         let flat = vrml_runtime::write(&resolved.scene, &Default::default());
-        match resolve_text(&flat, &root, path) {
+        let document = vrml_parser::parse(&flat).expect("the expansion parses");
+        match common::resolve_at(&document, &root, path, false, true) {
             Ok(again) if vrml_runtime::write(&again.scene, &Default::default()) == flat => {}
             Ok(_) => failures.push(format!("{path}: the expansion is not a fixpoint")),
             Err(e) => failures.push(format!("{path}: the expansion: {}", e.errors[0].message)),
@@ -445,22 +446,4 @@ fn corpus_x3d_content_resolves_with_the_switch() {
         x3d_outputs(&text, &resolved);
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-}
-
-/// `text` resolved with the switch as if it stood at `path` in the corpus.
-fn resolve_text(
-    text: &str,
-    root: &std::path::Path,
-    path: &str,
-) -> Result<vrml_runtime::Resolved, vrml_runtime::ResolveError> {
-    let document = vrml_parser::parse(text).expect("the expansion parses");
-    let loader = vrml_runtime::FileLoader::new(root.to_path_buf());
-    let location = root.join(path).to_string_lossy().into_owned();
-    let options = vrml_runtime::Options {
-        loader: Some(&loader),
-        location: &location,
-        allow_x3d: true,
-        ..vrml_runtime::Options::default()
-    };
-    vrml_runtime::resolve(&document, &options)
 }

@@ -222,6 +222,19 @@ fn resolve_options(
         .text
         .into_owned();
     let document = vrml_parser::parse(&text).ok()?;
+    let result = resolve_at(&document, root, path, strict, allow_x3d);
+    Some((text, result))
+}
+
+/// Resolve `document` as if it were the corpus file `root/path` (its EXTERNPROTOs and
+/// Inlines read through a loader confined to `root`).
+pub fn resolve_at(
+    document: &vrml_parser::Document,
+    root: &Path,
+    path: &str,
+    strict: bool,
+    allow_x3d: bool,
+) -> Result<vrml_runtime::Resolved, vrml_runtime::ResolveError> {
     let loader = vrml_runtime::FileLoader::new(root.to_path_buf());
     let location = root.join(path).to_string_lossy().into_owned();
     let options = vrml_runtime::Options {
@@ -231,8 +244,7 @@ fn resolve_options(
         location: &location,
         ..vrml_runtime::Options::default()
     };
-    let result = vrml_runtime::resolve(&document, &options);
-    Some((text, result))
+    vrml_runtime::resolve(document, &options)
 }
 
 /// The corpus files that are X3D content under a VRML97 header which `--allow-x3d` reads
