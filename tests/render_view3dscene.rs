@@ -475,15 +475,14 @@ fn text_rects(
 
 /// Our picture of `file`, of its background alone (same camera), and where its Text shapes
 /// are ([`text_rects`]), or why there is none.
-fn ours(file: &Path, width: u32, height: u32) -> Result<Ours, String> {
+fn ours(corpus: &Path, file: &Path, width: u32, height: u32) -> Result<Ours, String> {
     let bytes = std::fs::read(file).map_err(|e| e.to_string())?;
     let text = vrml_parser::decode(&bytes, &vrml_parser::Options::default())
         .map_err(|e| format!("decode: {e}"))?;
     let document = vrml_parser::parse(&text.text).map_err(|e| format!("parse: {e}"))?;
     // Textures and Inlines may sit in sibling folders of the corpus repository.
-    let corpus = root().join("../shared/corpus");
     let repository = file
-        .strip_prefix(&corpus)
+        .strip_prefix(corpus)
         .ok()
         .and_then(|p| p.components().next())
         .map_or_else(|| file.parent().unwrap().to_path_buf(), |c| corpus.join(c));
@@ -746,7 +745,7 @@ fn renders_agree_with_view3dscene() {
             }
             None => continue,
         };
-        match ours(&file, width, height) {
+        match ours(&corpus, &file, width, height) {
             Ok(ours) => {
                 let (image, background) = (&ours.image, &ours.background);
                 let (strict, score) = compare(image, &peer, background, &[]);

@@ -16,9 +16,12 @@ pub fn report(line: &str) {
     let _ = writeln!(std::io::stderr(), "{line}");
 }
 
-/// `../shared` beside the workspace (the corpus, the peers' scripts, the spec digests).
+/// `../shared` beside the workspace (the corpus, the peers' scripts, the spec digests), as a
+/// canonical path when it exists: tests compare paths below it (which corpus repository a file
+/// is in), and a path spelt with `..` would not match the same folder spelt another way.
 pub fn shared() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared")
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared");
+    std::fs::canonicalize(&path).unwrap_or(path)
 }
 
 /// The shared corpus, or `None` with a `SKIPPED` line naming `what` did not run.
