@@ -41,11 +41,12 @@ use std::process::Command;
 use vrml_render::{Camera, Image, Options, TextureMode};
 use vrml_runtime::FileLoader;
 
-/// The share of compared scenes that must agree. The target is 0.9; the whole corpus
-/// reaches 0.914 today (222 of 243; README, Rendering) and this test's sample 27 of 30 (three
-/// of its 33 drawn scenes are left out as Text glyph differences), so this floor guards what
-/// is reached until the remaining differences (listed there) are closed.
-const MIN_AGREEING: f64 = 0.8;
+/// The share of compared scenes that must agree: the target. The whole corpus reaches
+/// 0.914 today (222 of 243; README, Rendering) and this test's sample 27 of 30 (three of its 33
+/// drawn scenes are left out as Text glyph differences), so one scene lost fails the test. It
+/// was 0.8 until a change of the test's corpus path cost three scenes their Inlines and the
+/// test still passed at 24 of 30.
+const MIN_AGREEING: f64 = 0.9;
 
 /// Scenes where view3dscene departs from VRML97 and we keep the spec's picture, left out of the
 /// count, each with its reason (the README's render section lists them).
