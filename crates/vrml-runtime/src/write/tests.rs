@@ -30,6 +30,38 @@ fn push(scene: &mut Scene, node: Node) -> NodeId {
     NodeId::new(scene.nodes.len() - 1)
 }
 
+/// An IndexedFaceSet of `points` and `index` (with `more` fields), its Coordinate added first.
+fn face_set(
+    scene: &mut Scene,
+    points: Vec<[f32; 3]>,
+    index: Vec<i32>,
+    more: Vec<(&'static str, FieldValue)>,
+) -> NodeId {
+    let coord = add(
+        scene,
+        "Coordinate",
+        None,
+        vec![("point", FieldValue::MFVec3f(points))],
+    );
+    let mut fields = vec![
+        ("coord", FieldValue::SFNode(Some(coord))),
+        ("coordIndex", FieldValue::MFInt32(index)),
+    ];
+    fields.extend(more);
+    add(scene, "IndexedFaceSet", None, fields)
+}
+
+/// A Shape of `geometry`, as a root.
+fn shape_root(scene: &mut Scene, geometry: NodeId) {
+    let shape = add(
+        scene,
+        "Shape",
+        None,
+        vec![("geometry", FieldValue::SFNode(Some(geometry)))],
+    );
+    scene.roots.push(shape);
+}
+
 fn children(ids: &[NodeId]) -> FieldValue {
     FieldValue::MFNode(ids.to_vec())
 }
@@ -614,12 +646,6 @@ fn write_lists_wrap_at_80_columns_and_faces_break_after_minus_one() {
     let points: Vec<[f32; 3]> = (0..12)
         .map(|i| [i as f32 * 0.5, 0.0 - i as f32, 0.125])
         .collect();
-    let coord = add(
-        &mut s,
-        "Coordinate",
-        None,
-        vec![("point", FieldValue::MFVec3f(points))],
-    );
     let mut index = Vec::new();
     for f in 0..3 {
         index.extend([f, f + 1, f + 2, -1]);
@@ -627,23 +653,13 @@ fn write_lists_wrap_at_80_columns_and_faces_break_after_minus_one() {
     // A face too long for one line wraps inside.
     index.extend(100..130);
     index.push(-1);
-    let ifs = add(
+    let ifs = face_set(
         &mut s,
-        "IndexedFaceSet",
-        None,
-        vec![
-            ("coord", FieldValue::SFNode(Some(coord))),
-            ("coordIndex", FieldValue::MFInt32(index)),
-            ("creaseAngle", FieldValue::SFFloat(0.5)),
-        ],
+        points,
+        index,
+        vec![("creaseAngle", FieldValue::SFFloat(0.5))],
     );
-    let shape = add(
-        &mut s,
-        "Shape",
-        None,
-        vec![("geometry", FieldValue::SFNode(Some(ifs)))],
-    );
-    s.roots.push(shape);
+    shape_root(&mut s, ifs);
     let text = written(&s);
     assert_eq!(
         text,
@@ -1038,28 +1054,8 @@ fn write_speed_of_a_big_mesh() {
             ]);
         }
     }
-    let coord = add(
-        &mut s,
-        "Coordinate",
-        None,
-        vec![("point", FieldValue::MFVec3f(points))],
-    );
-    let ifs = add(
-        &mut s,
-        "IndexedFaceSet",
-        None,
-        vec![
-            ("coord", FieldValue::SFNode(Some(coord))),
-            ("coordIndex", FieldValue::MFInt32(index)),
-        ],
-    );
-    let shape = add(
-        &mut s,
-        "Shape",
-        None,
-        vec![("geometry", FieldValue::SFNode(Some(ifs)))],
-    );
-    s.roots.push(shape);
+    let ifs = face_set(&mut s, points, index, Vec::new());
+    shape_root(&mut s, ifs);
     let mut text = String::new();
     // The best of a few runs: the machine may be busy with other work.
     let mut secs = f64::INFINITY;
@@ -1086,21 +1082,7 @@ fn write_big_arrays_the_same_with_one_thread_and_spawn_none() {
     for i in 0..n as i32 / 3 {
         index.extend([3 * i, 3 * i + 1, 3 * i + 2, -1]);
     }
-    let coord = add(
-        &mut s,
-        "Coordinate",
-        None,
-        vec![("point", FieldValue::MFVec3f(points))],
-    );
-    let faces = add(
-        &mut s,
-        "IndexedFaceSet",
-        None,
-        vec![
-            ("coord", FieldValue::SFNode(Some(coord))),
-            ("coordIndex", FieldValue::MFInt32(index)),
-        ],
-    );
+    let faces = face_set(&mut s, points, index, Vec::new());
     s.roots.push(faces);
     let one = WriteOptions {
         threads: 1,
