@@ -112,11 +112,7 @@ pub fn run(args: &Args) -> Outcome {
     if let Format::Mesh(mesh) = format {
         let (resolved, inlined) = match resolve_world(&input, &document, &args.resolve, &options) {
             Ok(world) => world,
-            Err(e) => {
-                let all = found.iter().chain(&e.errors).chain(&e.warnings);
-                reporter.report(main, &e.sources, all);
-                return Outcome::Errors;
-            }
+            Err(e) => return reporter.unresolved(main, &found, &e),
         };
         // The syntax tree has done its work: the scene owns everything the writers need, and a
         // big mesh's tree is worth freeing before the meshes are built.
@@ -145,11 +141,7 @@ pub fn run(args: &Args) -> Outcome {
     });
     let resolved = match resolved {
         Ok(resolved) => resolved,
-        Err(e) => {
-            let all = found.iter().chain(&e.errors).chain(&e.warnings);
-            reporter.report(main, &e.sources, all);
-            return Outcome::Errors;
-        }
+        Err(e) => return reporter.unresolved(main, &found, &e),
     };
     match format {
         Format::Mesh(_) => unreachable!("written above"),

@@ -57,11 +57,7 @@ pub fn run(args: &Args) -> Outcome {
     };
     let (resolved, inlined) = match resolved {
         Ok(world) => world,
-        Err(e) => {
-            let all = found.iter().chain(&e.errors).chain(&e.warnings);
-            reporter.report(main, &e.sources, all);
-            return Outcome::Errors;
-        }
+        Err(e) => return reporter.unresolved(main, &found, &e),
     };
     reporter.report(
         main,

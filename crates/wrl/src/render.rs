@@ -76,11 +76,7 @@ pub fn run(args: &Args) -> Outcome {
     // with errors is reported and its Inline draws nothing, the rest is still drawn.
     let (resolved, inlined) = match resolve_world(&input, &document, &args.resolve, &options) {
         Ok(world) => world,
-        Err(e) => {
-            let all = found.iter().chain(&e.errors).chain(&e.warnings);
-            reporter.report(main, &e.sources, all);
-            return Outcome::Errors;
-        }
+        Err(e) => return reporter.unresolved(main, &found, &e),
     };
     let inlined_errors = inlined.iter().any(|d| d.is_error());
     reporter.report(

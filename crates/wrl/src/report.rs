@@ -6,11 +6,12 @@
 //! A file with 500,000 repeats of one mistake shows the first [`SHOWN_PER_KIND`] and then one
 //! line "and 499,990 more like this"; `--all-diagnostics` shows every one.
 
+use crate::Outcome;
 use std::borrow::Cow;
 use std::collections::HashMap;
 use std::io::Write;
 use vrml_parser::{ParseError, SourceFile, shown};
-use vrml_runtime::{Diagnostic, Source};
+use vrml_runtime::{Diagnostic, ResolveError, Source};
 
 /// How many diagnostics of one kind are shown per file, unless `--all-diagnostics`.
 pub const SHOWN_PER_KIND: usize = 10;
@@ -69,6 +70,19 @@ impl Reporter {
     ) {
         let files = vrml_runtime::source_files(main, sources);
         self.show(&files, diagnostics);
+    }
+
+    /// Show why the scene did not resolve (after the parser's warnings, `found`): the
+    /// outcome of a command that stops there.
+    pub fn unresolved(
+        &mut self,
+        main: (&str, &str),
+        found: &[Diagnostic],
+        e: &ResolveError,
+    ) -> Outcome {
+        let all = found.iter().chain(&e.errors).chain(&e.warnings);
+        self.report(main, &e.sources, all);
+        Outcome::Errors
     }
 
     /// Show a parse or decoding error of the file `name` with text `text`.

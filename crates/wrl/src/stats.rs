@@ -44,11 +44,7 @@ pub fn run(args: &Args) -> Outcome {
     let main = (input.name.as_str(), input.text.as_str());
     let (resolved, inlined) = match resolve_world(&input, &document, &args.resolve, &options) {
         Ok(world) => world,
-        Err(e) => {
-            let all = found.iter().chain(&e.errors).chain(&e.warnings);
-            reporter.report(main, &e.sources, all);
-            return Outcome::Errors;
-        }
+        Err(e) => return reporter.unresolved(main, &found, &e),
     };
     // The Inline worlds: what could not be read is a warning (its Inline is skipped); errors in
     // an inlined file are errors of the scene.
