@@ -8,11 +8,13 @@
 //! from the heap like small ones, and freed memory stays there for the next allocation: the
 //! `.glb` conversion of that mesh faults 38 k pages instead of 63 k and peaks at 136 MB
 //! instead of 151 (the check's own peak). The price: memory freed in the middle of the heap
-//! stays with the process until it is reused, so where the meshes outgrow the freed text
-//! the peak rises (a 157 MB mesh: 348 to 405 MB, 2.6× the input; 321 MB: 839 to 1035 MB, 3.2×;
-//! the README's geometry section has the figures). A process of this tool is one run over its
-//! inputs, so memory kept until it exits costs nothing more; the libraries leave the
-//! allocator alone, for the programs that embed them.
+//! stays with the process until it is reused, so a big array that is copied as it grows, or
+//! a temporary that is freed too late, leaves a hole the next arrays may not fit. The geometry
+//! crate reserves its big arrays whole and frees early for that reason; where the meshes
+//! outgrow the freed text the peak still rises (a 321 MB mesh with many creases: 839 to 906 MB,
+//! 2.8× the input; the README's geometry section has the figures). A process of this tool is
+//! one run over its inputs, so memory kept until it exits costs nothing more; the libraries
+//! leave the allocator alone, for the programs that embed them.
 
 /// Serve every allocation from the heap (glibc's `M_MMAP_MAX` = 0). Called first in `main`,
 /// before any thread exists. Elsewhere (musl, macOS, Windows) the allocator is left as it is.

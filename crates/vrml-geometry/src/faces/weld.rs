@@ -24,21 +24,23 @@ impl Weld {
     /// tighter bound the caller knows). The arrays are reserved whole: a big one is never
     /// copied as it grows (which would hold the old and the new array at once), and the room
     /// no vertex takes costs address space only, since only the pages written are ever
-    /// touched; `finish` gives it back.
+    /// touched; `finish` gives it back. Where the system refuses that much address space (a
+    /// huge mesh on a small machine: the bound may be six times the vertices a smooth mesh
+    /// with colours makes), the arrays start at a point and a quarter each and grow.
     pub fn new(points: usize, most: usize, colors: bool, tex: bool) -> Weld {
-        let capacity = most;
+        let guess = points.saturating_add(points / 4).min(most);
         Weld {
             head: vec![NONE; points],
-            next: Vec::with_capacity(capacity),
-            positions: Vec::with_capacity(capacity),
-            normals: Vec::with_capacity(capacity),
+            next: reserved(most, guess),
+            positions: reserved(most, guess),
+            normals: reserved(most, guess),
             colors: if colors {
-                Vec::with_capacity(capacity)
+                reserved(most, guess)
             } else {
                 Vec::new()
             },
             tex_coords: if tex {
-                Vec::with_capacity(capacity)
+                reserved(most, guess)
             } else {
                 Vec::new()
             },
@@ -112,5 +114,29 @@ impl Weld {
             colors: self.colors,
             tex_coords: self.tex_coords,
         }
+    }
+}
+
+/// A vector with room for `most` items, or for `guess` when the system refuses that much.
+fn reserved<T>(most: usize, guess: usize) -> Vec<T> {
+    let mut v = Vec::new();
+    if v.try_reserve_exact(most).is_err() {
+        v.reserve_exact(guess);
+    }
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Room the system cannot give (here more than the address space) falls back to the
+    /// guess instead of aborting the process.
+    #[test]
+    fn refused_room_falls_back_to_the_guess() {
+        let v: Vec<[f32; 3]> = reserved(usize::MAX / 8, 10);
+        assert!(v.capacity() >= 10 && v.capacity() < 1000);
+        let v: Vec<[f32; 3]> = reserved(100, 10);
+        assert!(v.capacity() >= 100);
     }
 }
