@@ -186,7 +186,7 @@ fn write_mesh(
         }
     };
     let scene = &resolved.scene;
-    let tessellation = match tessellate(scene, &args.geometry) {
+    let mut tessellation = match tessellate(scene, &args.geometry) {
         Ok(t) => t,
         Err(Failure::At(d)) => {
             show(reporter, std::slice::from_ref(&d));
@@ -197,7 +197,6 @@ fn write_mesh(
             return Outcome::Errors;
         }
     };
-    let mut tessellation = tessellation;
     warnings.append(&mut tessellation.warnings);
     let loader = loader(input, &args.resolve);
     let location = location(input);

@@ -58,7 +58,7 @@ pub fn run(args: &Args) -> Outcome {
     drop(document);
     drop(found);
     let released = release(&mut input);
-    let tessellation = match tessellate(&resolved.scene, &args.geometry) {
+    let mut tessellation = match tessellate(&resolved.scene, &args.geometry) {
         Ok(t) => t,
         Err(Failure::At(d)) => {
             let text = released.text(&input, &options);
@@ -79,7 +79,6 @@ pub fn run(args: &Args) -> Outcome {
     };
     // The warnings may read the input again: the meshes are let go of first, so that a big
     // file's text and meshes are not held at once.
-    let mut tessellation = tessellation;
     let tessellation_warnings = std::mem::take(&mut tessellation.warnings);
     drop(tessellation);
     if !tessellation_warnings.is_empty() {

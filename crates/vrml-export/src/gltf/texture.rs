@@ -233,7 +233,7 @@ impl Builder<'_> {
 }
 
 /// An image ready to embed.
-pub(super) struct Encoded {
+struct Encoded {
     bytes: Vec<u8>,
     mime: &'static str,
     components: u8,
@@ -291,7 +291,7 @@ fn png_of(image: &TextureImage) -> Result<Vec<u8>, String> {
 }
 
 /// A PixelTexture's SFImage as a PNG file with its component count; `None` for no image.
-pub(super) fn pixel_texture(pixels: &Image) -> Option<Encoded> {
+fn pixel_texture(pixels: &Image) -> Option<Encoded> {
     let decoded = image::pixel_texture(pixels)?;
     Some(Encoded {
         bytes: png_of(&decoded).ok()?,

@@ -223,10 +223,7 @@ impl Smoothing {
     pub fn row(&self, v: usize) -> &[Around] {
         match self.rows[v] {
             NONE => &[],
-            r => {
-                &self.faces
-                    [self.offsets[r as usize] as usize..self.offsets[r as usize + 1] as usize]
-            }
+            r => self.row_at(r as usize).1,
         }
     }
 

@@ -6,12 +6,11 @@
 //! the first is the point's vertex, the others new vertices after the points, patched into
 //! the triangles. The same vertices and triangles on any number of threads.
 
+use super::Count;
 use super::smooth::Smoothing;
-use super::{Count, cores};
+use super::weld::CHAIN;
 use crate::mesh::Vertices;
 use glam::Vec3;
-
-use super::weld::CHAIN;
 
 /// The vertices and triangles (wound for `ccw`) of a mesh whose faces are triangles as
 /// `Kept::triangles` says, and whose points are all used.
@@ -24,7 +23,7 @@ pub(crate) fn build(
 ) -> (Vertices, Vec<[u32; 3]>) {
     let faces = index.len() / 4;
     let mut out = vec![[0u32; 3]; faces];
-    let threads = super::threads_for(index.len()).min(cores()).max(1);
+    let threads = super::threads_for(index.len());
     let chunk = faces.div_ceil(threads).max(1);
     let fill = |first: usize, part: &mut [[u32; 3]]| {
         for (i, t) in part.iter_mut().enumerate() {
@@ -73,7 +72,6 @@ pub(crate) fn build(
 /// corner needs is in its point's row: the faces' normals and where the point is among their
 /// corners): each its own normal, welded among its point's vertices (the point's own first,
 /// then new ones after the points), patched into `out`.
-#[allow(clippy::too_many_arguments)]
 fn patch_creases(
     points: &[[f32; 3]],
     ccw: bool,
