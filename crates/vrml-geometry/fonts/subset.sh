@@ -8,8 +8,9 @@
 #   sh crates/vrml-geometry/fonts/subset.sh
 #
 # What is kept: the outlines (glyf, loca), advances (hmtx, hhea), metrics (OS/2, head), the
-# character map and the names. What is dropped: hinting (text is tessellated, never rasterised at
-# small sizes), kerning and the OpenType layout tables (6.20.3: "characters are advanced according
+# character map, the names, and the TrueType hinting (fpgm, prep, cvt, the glyphs' instructions:
+# the renderer's texture-font Text rasterises glyphs at 20 pixels, vrml-render `TextGlyphs`).
+# What is dropped: kerning and the OpenType layout tables (6.20.3: "characters are advanced according
 # to their natural advance width"; no shaping), glyph names, and every character outside the
 # ranges below. The ranges cover ISO 8859-1 (which Table 7.1 requires every browser to display),
 # Latin Extended-A (Central and Northern European languages), Greek, basic Cyrillic, the common
@@ -24,7 +25,7 @@ unicodes="U+0020-007E,U+00A0-017F,U+0192,U+02C6-02DD,U+0370-03FF,U+0400-045F,U+2
 for face in DejaVuSerif DejaVuSerif-Bold DejaVuSerif-Italic DejaVuSerif-BoldItalic \
     DejaVuSans DejaVuSans-Bold DejaVuSans-Oblique DejaVuSans-BoldOblique \
     DejaVuSansMono DejaVuSansMono-Bold DejaVuSansMono-Oblique DejaVuSansMono-BoldOblique; do
-    pyftsubset "$src/$face.ttf" --unicodes="$unicodes" --no-hinting --layout-features='' \
+    pyftsubset "$src/$face.ttf" --unicodes="$unicodes" --layout-features='' \
         --no-glyph-names --drop-tables+=GSUB,GPOS,GDEF,kern,FFTM,MATH,gasp \
         --output-file="$here/$face.ttf"
 done

@@ -56,6 +56,7 @@ mod font;
 mod glyph;
 mod layout;
 mod node;
+mod texture_font;
 mod warning;
 
 #[cfg(test)]
@@ -64,6 +65,7 @@ mod tests;
 use std::collections::HashMap;
 
 pub use font::{Family, Style, face_data};
+pub use texture_font::{MAX_PIXELS, TextureFontText, texture_font};
 pub use warning::TextWarning;
 
 use layout::{Advance, Frame};

@@ -1,0 +1,368 @@
+//! Text drawn as a texture font, the way view3dscene (Castle Game Engine) draws it: each glyph
+//! rasterised once at a small pixel size with the font's TrueType hinting, the bitmaps packed
+//! into one intensity-alpha texture, and each character a textured quad, magnified (and so
+//! blurred) by the texture filter. This is not the spec's picture of Text: [`super::tessellate`]
+//! makes that, from the outlines. It is what a renderer uses to match the peer's pictures
+//! (vrml-render's `TextGlyphs::TextureFont`), since outline glyphs cannot cover the same pixels
+//! as a 20-pixel bitmap seen 4 times larger.
+//!
+//! The glyphs are hinted by `skrifa` (the TrueType interpreter, FreeType's default smooth
+//! target) and their coverage computed by `ab_glyph_rasterizer` (exact area coverage, as
+//! FreeType's smooth rasteriser): over the printable ASCII of four faces, the bitmaps have
+//! FreeType's boxes and advances and differ from its coverage by about 1.4 % of the ink.
+//!
+//! The layout is Castle's `TextProxy`, measured against view3dscene 4.2 where its source and
+//! the installed program differ:
+//! * one bitmap pixel is `size / row`, where `row` is the height of "Wy" in the bitmaps (19 for
+//!   every DejaVu face at 20 pixels): so the em is `size × 20 / 19`;
+//! * characters advance by whole pixels (the hinted advance), lines are `row × spacing` apart;
+//!   the major justification places each line by its width in pixels (BEGIN and FIRST at 0,
+//!   MIDDLE centred, END ending at 0);
+//! * the minor justification as Castle's `StringPosY`: FIRST puts the first baseline at 0; the
+//!   others put the bottom of the block at 0 (BEGIN), the middle (MIDDLE) or the top (END),
+//!   each line's baseline `(descent − 1) × spacing` pixels above its row's bottom, where
+//!   `descent` is how far "y" reaches below its baseline;
+//! * every glyph is one pixel higher than its baseline (measured: 1.0 for each justification,
+//!   with spacing 1 and 2);
+//! * each quad is its bitmap widened by half a texel of transparent padding on every side, so
+//!   the filter fades the glyph out instead of cutting it.
+//!
+//! Castle ignores `length`, `maxExtent`, `horizontal`, `leftToRight` and `topToBottom`, and so
+//! does this layout: text is horizontal, left to right, top to bottom.
+
+use std::collections::HashMap;
+
+use ab_glyph_rasterizer::{Rasterizer, point};
+use skrifa::instance::{LocationRef, Size};
+use skrifa::outline::{DrawSettings, HintingInstance, HintingOptions, OutlineGlyph, OutlinePen};
+use skrifa::{FontRef, MetadataProvider};
+
+use super::layout::Justify;
+use super::{FontStyle, Numbers, Text, TextMesh, TextOptions, TextWarning, font, layout};
+use crate::image::TextureImage;
+
+/// The largest pixel size: the glyph bitmaps of one Text stay under a few megabytes.
+pub const MAX_PIXELS: u32 = 256;
+
+/// The quads of a Text node's characters and the texture they sample.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextureFontText {
+    /// Two triangles per drawn character, in the Text node's coordinates (z = 0, normals +z);
+    /// `tex_coords` address [`TextureFontText::atlas`], not the spec's default coordinates.
+    pub mesh: TextMesh,
+    /// The glyph bitmaps side by side, each with a row and column of transparent texels around
+    /// it: two components, intensity 255 and alpha the glyph's coverage (Table 4.5: the
+    /// Material's diffuse colour shows where the glyph covers).
+    pub atlas: TextureImage,
+    /// What could not be done as the fields asked (as [`super::tessellate`] reports them).
+    pub warnings: Vec<TextWarning>,
+}
+
+/// A glyph rasterised at the texture font's size: coverage rows top first.
+struct Bitmap {
+    width: usize,
+    height: usize,
+    /// Pixels from the pen to the bitmap's left edge.
+    left: i32,
+    /// Pixels from the baseline up to the bitmap's top edge.
+    top: i32,
+    coverage: Vec<u8>,
+}
+
+/// The quads of `text` in `style`, its glyphs rasterised at `pixels` per em (view3dscene uses
+/// 20; clamped to 1..=[`MAX_PIXELS`]). At most `options.max_characters` characters are laid
+/// out.
+pub fn texture_font(
+    text: &Text,
+    style: &FontStyle,
+    pixels: u32,
+    options: &TextOptions,
+) -> TextureFontText {
+    let mut warnings = Vec::new();
+    let family = font::family(&style.family, &mut warnings);
+    let face_style = font::style(&style.style, &mut warnings);
+    let (major, minor) = layout::justify(&style.justify, &mut warnings);
+    let numbers = Numbers::check(text, style, &mut warnings);
+    let data = font::face_data(family, face_style);
+    let empty = |warnings| TextureFontText {
+        mesh: TextMesh::default(),
+        atlas: TextureImage {
+            width: 1,
+            height: 1,
+            components: 2,
+            texels: vec![[255, 255, 255, 0]],
+        },
+        warnings,
+    };
+    // The bundled files are checked by a test; should one not parse, there is nothing to draw.
+    let (Ok(face), Ok(font)) = (ttf_parser::Face::parse(data, 0), FontRef::new(data)) else {
+        return empty(warnings);
+    };
+    let lines = super::glyph_lines(
+        &face,
+        font::metrics(&face),
+        text,
+        true,
+        options,
+        &mut warnings,
+    );
+    let outlines = font.outline_glyphs();
+    let Ok(hinting) = HintingInstance::new(
+        &outlines,
+        Size::new(pixels.clamp(1, MAX_PIXELS) as f32),
+        LocationRef::default(),
+        HintingOptions::default(),
+    ) else {
+        return empty(warnings);
+    };
+    let raster = |id: ttf_parser::GlyphId| {
+        outlines
+            .get(skrifa::GlyphId::new(u32::from(id.0)))
+            .and_then(|glyph| rasterise(&glyph, &hinting))
+    };
+
+    // Castle's row: the height of "Wy"; the descent of "y" places non-FIRST lines.
+    let measured = |c: char| face.glyph_index(c).and_then(raster);
+    let (w, y) = (measured('W'), measured('y'));
+    let pixels = pixels.clamp(1, MAX_PIXELS) as i32;
+    let (row, descent) = match (&w.as_ref().map(|b| b.0.top), &y) {
+        (Some(w_top), Some((y, _))) => {
+            let bottom = y.top - y.height as i32;
+            ((*w_top).max(y.top) - bottom, -bottom)
+        }
+        _ => (pixels, pixels / 5),
+    };
+    let (row, spacing) = (row.max(1) as f32, numbers.spacing);
+    let unit = numbers.size / row;
+
+    // Each distinct glyph once, in the atlas; its advance with it.
+    let mut slots: HashMap<ttf_parser::GlyphId, Option<(usize, f32)>> = HashMap::new();
+    let mut bitmaps: Vec<(Bitmap, usize)> = Vec::new();
+    let mut advances: HashMap<ttf_parser::GlyphId, f32> = HashMap::new();
+    let mut atlas_width = 1;
+    for &(id, _) in lines.iter().flatten() {
+        if slots.contains_key(&id) {
+            continue;
+        }
+        let made = raster(id);
+        let advance = made.as_ref().map_or(0.0, |m| m.1);
+        advances.insert(id, advance);
+        let slot = made.and_then(|(bitmap, _)| {
+            (bitmap.width > 0 && bitmap.height > 0).then(|| {
+                let x = atlas_width;
+                atlas_width += bitmap.width + 1;
+                bitmaps.push((bitmap, x));
+                (bitmaps.len() - 1, advance)
+            })
+        });
+        slots.insert(id, slot);
+    }
+    let atlas_height = bitmaps.iter().map(|b| b.0.height).max().unwrap_or(0) + 2;
+    let atlas = pack(&bitmaps, atlas_width, atlas_height);
+
+    let widths: Vec<f32> = lines
+        .iter()
+        .map(|line| line.iter().map(|(id, _)| advances[id]).sum())
+        .collect();
+    let count = lines.len() as f32;
+    let mut mesh = TextMesh::default();
+    for (i, line) in lines.iter().enumerate() {
+        let mut pen = match major {
+            Justify::Begin | Justify::First => 0.0,
+            Justify::Middle => -widths[i] / 2.0,
+            Justify::End => -widths[i],
+        };
+        let rows_up = match minor {
+            Justify::First => -(i as f32),
+            Justify::Begin => -(i as f32 + 1.0),
+            Justify::Middle => count / 2.0 - (i as f32 + 1.0),
+            Justify::End => count - (i as f32 + 1.0),
+        };
+        let mut baseline = rows_up * row * spacing + 1.0;
+        if minor != Justify::First {
+            baseline += (descent - 1) as f32 * spacing;
+        }
+        for (id, _) in line {
+            if let Some(Some((slot, _))) = slots.get(id) {
+                let (bitmap, x) = &bitmaps[*slot];
+                quad(
+                    &mut mesh,
+                    [pen + bitmap.left as f32, baseline + bitmap.top as f32],
+                    bitmap,
+                    *x,
+                    [atlas.width as f32, atlas.height as f32],
+                    unit,
+                );
+            }
+            pen += advances[id];
+        }
+    }
+    let finite = |v: &[f32]| v.iter().all(|c| c.is_finite());
+    if !mesh.positions.iter().all(|p| finite(p)) {
+        warnings.push(TextWarning::Overflow);
+        mesh = TextMesh::default();
+    }
+    TextureFontText {
+        mesh,
+        atlas,
+        warnings,
+    }
+}
+
+/// One character's quad: its bitmap, whose top left corner is at `corner` (pixels, y up),
+/// widened by half a texel on every side, mapped onto the bitmap's texels at `x` in the atlas.
+fn quad(
+    mesh: &mut TextMesh,
+    corner: [f32; 2],
+    bitmap: &Bitmap,
+    x: usize,
+    atlas: [f32; 2],
+    unit: f32,
+) {
+    let (w, h) = (bitmap.width as f32, bitmap.height as f32);
+    let (left, right) = (corner[0] - 0.5, corner[0] + w + 0.5);
+    let (bottom, top) = (corner[1] - h - 0.5, corner[1] + 0.5);
+    // The bitmap sits on the atlas's second row from the bottom (the first is padding).
+    let (s0, s1) = ((x as f32 - 0.5) / atlas[0], (x as f32 + w + 0.5) / atlas[0]);
+    let (t0, t1) = (0.5 / atlas[1], (1.5 + h) / atlas[1]);
+    let first = mesh.positions.len() as u32;
+    for (px, py, s, t) in [
+        (left, bottom, s0, t0),
+        (right, bottom, s1, t0),
+        (right, top, s1, t1),
+        (left, top, s0, t1),
+    ] {
+        mesh.positions.push([px * unit, py * unit, 0.0]);
+        mesh.normals.push([0.0, 0.0, 1.0]);
+        mesh.tex_coords.push([s, t]);
+    }
+    mesh.indices
+        .extend([first, first + 1, first + 2, first, first + 2, first + 3]);
+}
+
+/// The atlas of `bitmaps` (each at its x, on row 1 from the bottom), intensity 255, alpha
+/// the coverage, bottom row first.
+fn pack(bitmaps: &[(Bitmap, usize)], width: usize, height: usize) -> TextureImage {
+    let mut texels = vec![[255, 255, 255, 0]; width * height];
+    for (bitmap, x) in bitmaps {
+        for row in 0..bitmap.height {
+            // Bitmap rows are top first; the atlas is bottom first.
+            let y = 1 + bitmap.height - 1 - row;
+            for column in 0..bitmap.width {
+                texels[y * width + x + column][3] = bitmap.coverage[row * bitmap.width + column];
+            }
+        }
+    }
+    TextureImage {
+        width: width as u32,
+        height: height as u32,
+        components: 2,
+        texels,
+    }
+}
+
+/// The glyph hinted at the instance's size and its coverage, with its advance in pixels
+/// (rounded, as FreeType's hinted advance): `None` when it cannot be drawn.
+fn rasterise(glyph: &OutlineGlyph, hinting: &HintingInstance) -> Option<(Bitmap, f32)> {
+    let mut pen = Segments::default();
+    let metrics = glyph
+        .draw(DrawSettings::hinted(hinting, false), &mut pen)
+        .ok()?;
+    let advance = metrics.advance_width.unwrap_or(0.0).round();
+    // FreeType's bitmap box: the control box (every point, off-curve ones included), to whole
+    // pixels.
+    let (mut min, mut max) = ([f32::MAX; 2], [f32::MIN; 2]);
+    for p in &pen.points {
+        for axis in 0..2 {
+            min[axis] = min[axis].min(p[axis]);
+            max[axis] = max[axis].max(p[axis]);
+        }
+    }
+    if pen.points.is_empty() || !min.iter().chain(&max).all(|v| v.is_finite()) {
+        let empty = Bitmap {
+            width: 0,
+            height: 0,
+            left: 0,
+            top: 0,
+            coverage: Vec::new(),
+        };
+        return Some((empty, advance));
+    }
+    let (left, right) = (min[0].floor(), max[0].ceil());
+    let (bottom, top) = (min[1].floor(), max[1].ceil());
+    let limit = (MAX_PIXELS * 4) as f32;
+    if right - left > limit || top - bottom > limit {
+        return None;
+    }
+    let (width, height) = ((right - left) as usize, (top - bottom) as usize);
+    let mut rasterizer = Rasterizer::new(width, height);
+    let at = |p: [f32; 2]| point(p[0] - left, top - p[1]);
+    for segment in &pen.segments {
+        match *segment {
+            Segment::Line(a, b) => rasterizer.draw_line(at(a), at(b)),
+            Segment::Quad(a, b, c) => rasterizer.draw_quad(at(a), at(b), at(c)),
+            Segment::Cubic(a, b, c, d) => rasterizer.draw_cubic(at(a), at(b), at(c), at(d)),
+        }
+    }
+    let mut coverage = vec![0; width * height];
+    rasterizer.for_each_pixel(|i, alpha| coverage[i] = (alpha.min(1.0) * 255.0).round() as u8);
+    let bitmap = Bitmap {
+        width,
+        height,
+        left: left as i32,
+        top: top as i32,
+        coverage,
+    };
+    Some((bitmap, advance))
+}
+
+/// A glyph outline as the segments the rasteriser takes, in pixels, y up.
+#[derive(Default)]
+struct Segments {
+    segments: Vec<Segment>,
+    /// Every point, control points included, for the control box.
+    points: Vec<[f32; 2]>,
+    start: [f32; 2],
+    last: [f32; 2],
+}
+
+enum Segment {
+    Line([f32; 2], [f32; 2]),
+    Quad([f32; 2], [f32; 2], [f32; 2]),
+    Cubic([f32; 2], [f32; 2], [f32; 2], [f32; 2]),
+}
+
+impl OutlinePen for Segments {
+    fn move_to(&mut self, x: f32, y: f32) {
+        self.start = [x, y];
+        self.last = [x, y];
+        self.points.push([x, y]);
+    }
+
+    fn line_to(&mut self, x: f32, y: f32) {
+        self.segments.push(Segment::Line(self.last, [x, y]));
+        self.last = [x, y];
+        self.points.push([x, y]);
+    }
+
+    fn quad_to(&mut self, cx: f32, cy: f32, x: f32, y: f32) {
+        self.segments
+            .push(Segment::Quad(self.last, [cx, cy], [x, y]));
+        self.last = [x, y];
+        self.points.extend([[cx, cy], [x, y]]);
+    }
+
+    fn curve_to(&mut self, c0x: f32, c0y: f32, c1x: f32, c1y: f32, x: f32, y: f32) {
+        self.segments
+            .push(Segment::Cubic(self.last, [c0x, c0y], [c1x, c1y], [x, y]));
+        self.last = [x, y];
+        self.points.extend([[c0x, c0y], [c1x, c1y], [x, y]]);
+    }
+
+    fn close(&mut self) {
+        if self.last != self.start {
+            self.segments.push(Segment::Line(self.last, self.start));
+            self.last = self.start;
+        }
+    }
+}
