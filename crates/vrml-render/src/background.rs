@@ -53,6 +53,19 @@ pub(crate) struct Background {
     panorama: [Option<Texture>; 6],
 }
 
+/// A 1 x 1 opaque texture of `color` (components in [0, 1]).
+fn one_colour(color: [f32; 3]) -> Texture {
+    let byte = |c: f32| (c.clamp(0.0, 1.0) * 255.0).round() as u8;
+    Texture {
+        width: 1,
+        height: 1,
+        components: 3,
+        texels: vec![[byte(color[0]), byte(color[1]), byte(color[2]), 255]],
+        repeat_s: false,
+        repeat_t: false,
+    }
+}
+
 /// The panorama fields, in the order of the cube faces: -Z, +Z, -X, +X, +Y, -Y.
 const FACES: [&str; 6] = [
     "frontUrl",
@@ -77,11 +90,12 @@ impl Background {
     }
 
     /// The Background node placed by `world`, its images read through `textures` relative to
-    /// `location`.
+    /// `location`; a face whose image cannot be read is `missing`'s colour, or empty.
     pub fn from_node(
         node: &Node,
         world: Mat4,
         (textures, location): (&Textures, &str),
+        missing: Option<[f32; 3]>,
         warnings: &mut Vec<Diagnostic>,
     ) -> Background {
         let (_, rotation, _) = world.to_scale_rotation_translation();
@@ -114,12 +128,13 @@ impl Background {
             let what = format!("Background {field}");
             let mut report =
                 |n: &Node, message: String| warnings.push(warning(Code::Texture, n, message));
-            let mut image = textures.image(
-                node,
-                (urls, location),
-                (&what, "that side of the panorama is left empty"),
-                &mut report,
-            )?;
+            let instead = if missing.is_some() {
+                "that side of the panorama is painted in one colour"
+            } else {
+                "that side of the panorama is left empty"
+            };
+            let read = textures.image(node, (urls, location), (&what, instead), &mut report);
+            let mut image = read.or_else(|| missing.map(one_colour))?;
             // Each image covers its face exactly once (geometry.md 10.4).
             image.repeat_s = false;
             image.repeat_t = false;

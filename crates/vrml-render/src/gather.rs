@@ -6,8 +6,10 @@
 use crate::Options;
 use crate::draw::{DrawList, Lines, Look, Material, Mesh, Points};
 use crate::light::SceneLights;
+use crate::text::{TextGlyphs, TextureFonts};
 use crate::texture::Textures;
 use glam::{Affine2, Mat3, Vec2, Vec3};
+use std::borrow::Cow;
 use std::collections::HashMap;
 use vrml_geometry::{Primitives, Tessellation};
 use vrml_parser::Code;
@@ -40,6 +42,9 @@ pub(crate) fn gather(
         })
         .collect();
     let mut scopes: HashMap<Vec<u32>, usize> = HashMap::new();
+    let mut fonts = TextureFonts::default();
+    // The look of texture-font Text: its Shape's look with the glyph atlas, by (look, atlas).
+    let mut glyph_looks: HashMap<(usize, usize), usize> = HashMap::new();
     for instance in &tessellation.instances {
         let mesh = &tessellation.meshes[instance.mesh.index()];
         let look = instance.appearance.map_or(0, |a| looks[a.index()]);
@@ -52,9 +57,57 @@ pub(crate) fn gather(
         let colors: Vec<Vec3> = mesh.colors.iter().map(|&c| Vec3::from(c)).collect();
         match &mesh.primitives {
             Primitives::Triangles(triangles) => {
+                let in_scope = lights.scope(&instance.path);
+                let next = scopes.len();
+                let scope = *scopes.entry(in_scope).or_insert(next);
+                let glyphs = match options.text {
+                    TextGlyphs::TextureFont { pixels }
+                        if scene.node(mesh.node).type_name() == "Text" =>
+                    {
+                        Some(fonts.get(scene, mesh.node, pixels, textures))
+                    }
+                    _ => None,
+                };
+                // Texture-font Text: its quads and atlas instead of the outline triangles.
+                let (positions, normals, tex_coords, triangles, look) = match glyphs {
+                    Some((quads, atlas)) => {
+                        let look = *glyph_looks.entry((look, atlas)).or_insert_with(|| {
+                            let with_atlas = Look {
+                                texture: Some(atlas),
+                                texture_transform: Affine2::IDENTITY,
+                                ..draw.looks[look].clone()
+                            };
+                            draw.looks.push(with_atlas);
+                            draw.looks.len() - 1
+                        });
+                        let positions = quads
+                            .positions
+                            .iter()
+                            .map(|&p| world.transform_point3(Vec3::from(p)))
+                            .collect();
+                        let triangles: Vec<[u32; 3]> = quads
+                            .indices
+                            .chunks_exact(3)
+                            .map(|t| [t[0], t[1], t[2]])
+                            .collect();
+                        (
+                            positions,
+                            &quads.normals,
+                            &quads.tex_coords,
+                            Cow::Owned(triangles),
+                            look,
+                        )
+                    }
+                    None => (
+                        positions,
+                        &mesh.normals,
+                        &mesh.tex_coords,
+                        Cow::Borrowed(triangles),
+                        look,
+                    ),
+                };
                 let normal_matrix = Mat3::from_mat4(world).inverse().transpose();
-                let normals = mesh
-                    .normals
+                let normals = normals
                     .iter()
                     .map(|&n| (normal_matrix * Vec3::from(n)).normalize_or_zero())
                     .collect();
@@ -63,16 +116,13 @@ pub(crate) fn gather(
                 let triangles = if Mat3::from_mat4(world).determinant() < 0.0 {
                     triangles.iter().map(|&[a, b, c]| [a, c, b]).collect()
                 } else {
-                    triangles.clone()
+                    triangles.into_owned()
                 };
-                let in_scope = lights.scope(&instance.path);
-                let next = scopes.len();
-                let scope = *scopes.entry(in_scope).or_insert(next);
                 draw.meshes.push(Mesh {
                     positions,
                     normals,
                     colors,
-                    tex_coords: mesh.tex_coords.iter().map(|&t| Vec2::from(t)).collect(),
+                    tex_coords: tex_coords.iter().map(|&t| Vec2::from(t)).collect(),
                     triangles,
                     solid: mesh.solid,
                     look,

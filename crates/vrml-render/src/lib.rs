@@ -76,6 +76,7 @@ mod image;
 mod light;
 mod raster;
 mod shade;
+mod text;
 mod texture;
 mod threads;
 mod traverse;
@@ -86,6 +87,7 @@ pub use events::first_events;
 pub use glam;
 pub use image::Image;
 pub use shade::TextureMode;
+pub use text::TextGlyphs;
 pub use texture::Texture;
 
 use vrml_parser::{Code, Severity};
@@ -178,11 +180,18 @@ pub struct Options<'a> {
     pub sources: &'a [vrml_runtime::Source],
     /// How RGB textures combine with the Material (default the spec's [`TextureMode::Replace`]).
     pub texture_mode: TextureMode,
+    /// How Text glyphs are drawn (default the spec's outlines, [`TextGlyphs::Outline`]).
+    pub text: TextGlyphs,
     /// Ambient light every lit shape receives besides its lights' (default 0: VRML97 has no
     /// global ambient term, 4.14.4).
     pub global_ambient: f32,
     /// The sky colour when the scene binds no Background (default black, 6.5).
     pub default_background: [f32; 3],
+    /// The colour of a Background panorama face whose image cannot be read: `None` (default)
+    /// leaves the face empty, so the sky and ground show through (6.5: a face with no image is
+    /// transparent); view3dscene paints it white, `Some([1.0; 3])`. The warning is given
+    /// either way.
+    pub missing_panorama: Option<[f32; 3]>,
     /// Width of IndexedLineSet lines, in pixels (default 1).
     pub line_width: f32,
     /// Size of PointSet points, in pixels (default 1).
@@ -215,8 +224,10 @@ impl Default for Options<'_> {
             location: "",
             sources: &[],
             texture_mode: TextureMode::Replace,
+            text: TextGlyphs::Outline,
             global_ambient: 0.0,
             default_background: [0.0; 3],
+            missing_panorama: None,
             line_width: 1.0,
             point_size: 1.0,
             max_samples: 1 << 28,
@@ -442,6 +453,7 @@ fn render_list(
             scene.node(b.node),
             b.world,
             (textures, base_location(scene.node(b.node), options)),
+            options.missing_panorama,
             warnings,
         ),
         None => background::Background::uniform(options.default_background.into()),

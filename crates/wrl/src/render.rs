@@ -5,7 +5,7 @@ use crate::report::{ReportArgs, Reporter};
 use crate::resolve::{ResolveArgs, loader, location, resolve_world};
 use crate::{Outcome, io};
 use std::time::Instant;
-use vrml_render::{TextureMode, ViewpointChoice};
+use vrml_render::{TextGlyphs, TextureMode, ViewpointChoice};
 
 /// Arguments of `wrl render`.
 #[derive(clap::Args)]
@@ -35,6 +35,10 @@ pub struct Args {
     /// do, instead of replacing it as the spec says (Table 4.6).
     #[arg(long)]
     modulate: bool,
+    /// Draw Text as view3dscene does: glyph bitmaps hinted at PIXELS per em (view3dscene: 20),
+    /// magnified and blended, laid out in whole bitmap pixels; without it, the glyphs' outlines.
+    #[arg(long, value_name = "PIXELS", value_parser = clap::value_parser!(u32).range(1..=vrml_geometry::text::MAX_PIXELS as i64))]
+    texture_font: Option<u32>,
     /// Ambient light every lit shape receives besides its lights' (VRML97 has none: 0).
     #[arg(long, default_value_t = 0.0, value_name = "INTENSITY")]
     ambient: f32,
@@ -110,6 +114,11 @@ pub fn run(args: &Args) -> Outcome {
         } else {
             TextureMode::Replace
         },
+        text: args
+            .texture_font
+            .map_or(TextGlyphs::Outline, |pixels| TextGlyphs::TextureFont {
+                pixels,
+            }),
         global_ambient: args.ambient,
         ..vrml_render::Options::default()
     };
