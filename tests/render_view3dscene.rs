@@ -1,21 +1,18 @@
 //! `wrl render` against Castle Game Engine's view3dscene (`../shared/peers/render.sh`), on the
 //! valid corpus scenes that view3dscene renders not blank: same size, same viewpoint (the first
 //! Viewpoint, or for a scene without one view3dscene's framing of the bounding box), and the
-//! renderer's documented switches for Castle's deliberate departures from the spec (RGB textures
-//! multiplied by the diffuse colour, a global ambient of 0.2, a dark grey default background)
-//! and its line and point sizes.
+//! renderer's documented switches for the ways Castle draws what the spec leaves open or departs
+//! from it ([`castle_options`]: RGB textures multiplied by the diffuse colour, a global ambient
+//! of 0.2, a dark grey default background, white panorama faces for missing images, Text drawn
+//! from its texture font) and its line and point sizes.
 //!
 //! For each scene: the silhouette (the pixels that differ from the background alone) must agree
 //! with an intersection-over-union of at least 0.95, and the mean colour difference over the
 //! pixels both cover must be at most 10/255; the issue asks for 90 % of the scenes
-//! ([`MIN_AGREEING`] is the floor held today). Scenes where view3dscene departs from VRML97
-//! ([`KNOWN`], each with its reason) are left out of the count. The test prints the
+//! ([`MIN_AGREEING`]). Every scene view3dscene draws is counted, and one `wrl` cannot resolve
+//! counts as failing. Scenes where view3dscene draws what VRML97 does not have ([`KNOWN`]: Castle
+//! extensions, geometry outside a Shape) fail, and their lines say why. The test prints the
 //! distribution and the ten worst scenes.
-//!
-//! Text: where a scene has Text shapes, it is also compared away from them (their pixel
-//! rectangles, [`text_rects`], left out). A scene listed with [`BITMAP_GLYPHS`] (view3dscene's
-//! bitmap glyphs are its only difference) is left out only while that comparison passes;
-//! otherwise it is counted, with a line saying so.
 //!
 //! Which pixels are background: a pixel is background when every channel is within
 //! [`BACKGROUND`] of the picture of the background alone (our Background drawn from the same
@@ -38,40 +35,17 @@ mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use vrml_render::{Camera, Image, Options, TextureMode};
+use vrml_render::{Camera, Image, Options, TextGlyphs, TextureMode};
 use vrml_runtime::FileLoader;
 
-/// The share of compared scenes that must agree: the issue's target. The whole corpus reaches
-/// 0.914 today (222 of 243; README, Rendering) and this test's sample 27 of 30 (three of its 33
-/// drawn scenes are left out as Text glyph differences), so one scene lost fails the test. It
-/// was 0.8 until a change of the test's corpus path cost three scenes their Inlines and the
-/// test still passed at 24 of 30.
+/// The share of the scenes view3dscene draws that must agree: the issue's target. The whole
+/// corpus reaches 0.922 (259 of 281; README, Rendering). It was 0.8 until a change of the
+/// test's corpus path cost three scenes their Inlines and the test still passed.
 const MIN_AGREEING: f64 = 0.9;
 
-/// Scenes where view3dscene departs from VRML97 and we keep the spec's picture, left out of the
-/// count, each with its reason (the README's render section lists them).
+/// Scenes where view3dscene draws what VRML97 does not have and we keep the spec's picture,
+/// each with its reason (the README's render section lists them). They are counted, and fail.
 const KNOWN: &[(&str, &str)] = &[
-    (
-        "castle-engine+demo-models/background/background_texture1.wrl",
-        MISSING_PANORAMA,
-    ),
-    (
-        "castle-engine+demo-models/background/background_texture2.wrl",
-        MISSING_PANORAMA,
-    ),
-    (
-        "castle-engine+demo-models/background/background_alpha_tex.wrl",
-        MISSING_PANORAMA,
-    ),
-    (
-        "castle-engine+demo-models/background/background_animate_rotation.wrl",
-        MISSING_PANORAMA,
-    ),
-    (
-        "castle-engine+demo-models/navigation/visibility_limit_2.wrl",
-        MISSING_PANORAMA,
-    ),
-    ("latheefth+FreeWRL/freewrl/tests/26.wrl", MISSING_PANORAMA),
     (
         "coin3d+coin/models/io/correct/bug199-ok.wrl",
         GEOMETRY_AS_CHILD,
@@ -97,114 +71,13 @@ const KNOWN: &[(&str, &str)] = &[
         VOLUMETRIC_FOG,
     ),
     (
-        "castle-engine+demo-models/background/background_one_color.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "castle-engine+demo-models/prototypes/proto_nodes.wrl",
-        BITMAP_GLYPHS,
-    ),
-    ("coin3d+coin/models/vrml97/misc/fan-in.wrl", BITMAP_GLYPHS),
-    (
-        "create3000+titania/Library/Tests/Basic/RuntimeNameScopeEXPORT.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "create3000+titania/Library/Tests/Basic/RuntimeNameScopeIMPORT.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "create3000+titania/Library/Tests/Scripting/Route.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/export_example_c++/qt_opengl_example/Untitled.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/typical_vrml_examples/ecmascript/on_off.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/typical_vrml_examples/ecmascript/simple3Dmodeller.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/typical_vrml_examples/ecmascript/teleport_animation.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/typical_vrml_examples/movie_trigger.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/typical_vrml_examples/sound_trigger.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/x3d/CADGeometryPROTO.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/x3d/IntegerSequencerPROTO.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "web3d+Vrml97ToX3dNist/test/TranslationTestScene.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "castle-engine+demo-models/prototypes/proto_nested_expand.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "castle-engine+demo-models/vrml_2/backface_culling.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "castle-engine+demo-models/vrml_2/castle_extensions/inline_load_control_test_2.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "castle-engine+demo-models/vrml_2/cones_gzipped_but_with_normal_extension.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/export_example_c/opengl_example/Untitled.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/typical_vrml_examples/forward_kinematic_animation.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/typical_vrml_examples/touch_trigger.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/typical_vrml_examples/transform_animation.wrl",
-        BITMAP_GLYPHS,
-    ),
-    (
-        "mufti11+white_dune/docs/typical_vrml_examples/visibilty_trigger.wrl",
-        BITMAP_GLYPHS,
-    ),
-    ("web3d+Vrml97ToX3dNist/test/NewShape.wrl", BITMAP_GLYPHS),
-    (
         "castle-engine+demo-models/navigation/castle_extensions/viewpoint_up_down_fields.wrl",
         "the camera is given by Castle's Viewpoint extension fields `direction` and `up`; VRML97's Viewpoint has `orientation` only (6.53), so the spec's camera looks along -Z",
     ),
 ];
 
-const BITMAP_GLYPHS: &str = "view3dscene draws Text from a 20-pixel bitmap of DejaVu magnified and blurred, an em of size × 20/19 (size is the height of 'Wy' in that bitmap, TTextureFont.RowHeight), advances rounded to whole bitmap pixels (lines 3.5 to 5 % longer than ours) and the glyphs about a bitmap pixel above the baseline; our outline glyphs (em = size) cannot cover the same pixels (the same layout matched by hand still scores IoU 0.79). Verified on every run: away from the Text shapes the pictures agree";
-const MISSING_PANORAMA: &str = "the Background's panorama images are not in the corpus; 6.5 leaves a face whose image cannot be read empty, so the sky colours show, where view3dscene paints the face white";
 const GEOMETRY_AS_CHILD: &str = "geometry nodes (Text, Box, Sphere) stand directly in a group's children; only child nodes may (4.6.5, Table 4.3: the resolver warns), so nothing is drawn, where view3dscene draws them as if in a Shape";
 const VOLUMETRIC_FOG: &str = "Castle's Fog extension `volumetric` (fog by height along volumetricDirection); VRML97's Fog (6.19) fogs by distance from the viewer, which is what is drawn";
-
-/// How much wider than our glyphs the rectangle around a Text is taken on each side, as a
-/// share of its width, and how many pixels more on every side ([`text_rects`]).
-const GLYPH_MARGIN: f32 = 0.06;
-const GLYPH_PIXELS: f32 = 6.0;
 
 /// A pixel is background when no channel differs from the background alone by more than this.
 const BACKGROUND: i32 = 4;
@@ -237,6 +110,10 @@ fn castle_options<'a>(
         // view3dscene draws lines 2 pixels wide and points 3 pixels wide.
         line_width: 2.0,
         point_size: 3.0,
+        // view3dscene's Text: Castle's texture font, DejaVu hinted at 20 pixels.
+        text: TextGlyphs::TextureFont { pixels: 20 },
+        // A panorama face whose image is missing: white.
+        missing_panorama: Some([1.0; 3]),
         ..Options::default()
     }
 }
@@ -411,71 +288,7 @@ fn view3dscene(file: &Path, width: u32, height: u32, cache: &Path) -> Option<Pee
     })
 }
 
-/// Where the Text shapes are on the picture: for each place of a Text node, the pixel
-/// rectangle `[x0, y0, x1, y1]` around its glyphs, widened on every side by three of
-/// view3dscene's bitmap pixels and [`GLYPH_PIXELS`], and along x by [`GLYPH_MARGIN`] of its
-/// width, so that it also holds view3dscene's glyphs of the same strings (lines up to 5 %
-/// longer, glyphs a bitmap pixel higher, blurred over about one more). `None` when a Text reaches behind
-/// the eye (its rectangle is unbounded) and so the text cannot be told apart from the rest.
-fn text_rects(
-    scene: &vrml_runtime::Scene,
-    tessellation: &vrml_geometry::Tessellation,
-    camera: &Camera,
-    width: u32,
-    height: u32,
-) -> Option<Vec<[f32; 4]>> {
-    let (w, h) = (width as f32, height as f32);
-    // The renderer's projection (vrml-render camera.rs): fieldOfView spans the smaller side.
-    let t = (camera.field_of_view / 2.0).tan();
-    let (tan_x, tan_y) = if w >= h {
-        (t * w / h, t)
-    } else {
-        (t, t * h / w)
-    };
-    let view = glam::Mat4::from_rotation_translation(camera.orientation, camera.position).inverse();
-    let mut rects = Vec::new();
-    for instance in &tessellation.instances {
-        let mesh = &tessellation.meshes[instance.mesh.index()];
-        if scene.node(mesh.node).type_name() != "Text" || mesh.positions.is_empty() {
-            continue;
-        }
-        let (mut x0, mut y0, mut x1, mut y1) = (f32::MAX, f32::MAX, f32::MIN, f32::MIN);
-        for &p in &mesh.positions {
-            let v = view.transform_point3(instance.world.transform_point3(glam::Vec3::from(p)));
-            if -v.z <= 1e-6 {
-                return None;
-            }
-            let x = (v.x / tan_x / -v.z + 1.0) * 0.5 * w;
-            let y = (1.0 - v.y / tan_y / -v.z) * 0.5 * h;
-            (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
-        }
-        // view3dscene's bitmap pixel (size / 19, castle_text_box) on the picture: its glyphs sit
-        // about one above ours and blur over about one more, so three of them.
-        let local = mesh
-            .positions
-            .iter()
-            .fold([f32::MAX, f32::MIN], |[lo, hi], p| {
-                [lo.min(p[1]), hi.max(p[1])]
-            });
-        let size = scene
-            .node(mesh.node)
-            .field("fontStyle")
-            .and_then(|v| v.as_node())
-            .map_or(1.0, |id| {
-                vrml_geometry::text::FontStyle::from_node(scene.node(id)).size
-            });
-        let bitmap = size / 19.0 * (y1 - y0) / (local[1] - local[0]).max(1e-6);
-        let (mx, my) = (
-            GLYPH_MARGIN * (x1 - x0) + 3.0 * bitmap + GLYPH_PIXELS,
-            3.0 * bitmap + GLYPH_PIXELS,
-        );
-        rects.push([x0 - mx, y0 - my, x1 + mx, y1 + my]);
-    }
-    Some(rects)
-}
-
-/// Our picture of `file`, of its background alone (same camera), and where its Text shapes
-/// are ([`text_rects`]), or why there is none.
+/// Our picture of `file` and of its background alone (same camera), or why there is none.
 fn ours(corpus: &Path, file: &Path, width: u32, height: u32) -> Result<Ours, String> {
     let bytes = std::fs::read(file).map_err(|e| e.to_string())?;
     let text = vrml_parser::decode(&bytes, &vrml_parser::Options::default())
@@ -528,11 +341,15 @@ fn ours(corpus: &Path, file: &Path, width: u32, height: u32) -> Result<Ours, Str
         .map_err(|e| e.to_string())?;
     let background = vrml_render::render_background(&scene, rendered.camera, &options)
         .map_err(|e| e.to_string())?;
-    let text = text_rects(&scene, &tessellation, &rendered.camera, width, height);
+    // Some Text shape is drawn (from PROTOs, Inlines and gzipped files too).
+    let has_text = tessellation.instances.iter().any(|i| {
+        let mesh = &tessellation.meshes[i.mesh.index()];
+        scene.node(mesh.node).type_name() == "Text" && !mesh.positions.is_empty()
+    });
     Ok(Ours {
         image: rendered.image,
         background: background.image,
-        text,
+        has_text,
     })
 }
 
@@ -540,8 +357,8 @@ fn ours(corpus: &Path, file: &Path, width: u32, height: u32) -> Result<Ours, Str
 struct Ours {
     image: Image,
     background: Image,
-    /// Pixel rectangles around the Text shapes ([`text_rects`]).
-    text: Option<Vec<[f32; 4]>>,
+    /// Whether some Text shape is drawn.
+    has_text: bool,
 }
 
 /// The comparison of two pictures of one scene.
@@ -589,17 +406,13 @@ fn covered_near(d: &[i32], width: usize, i: usize) -> bool {
     })
 }
 
-/// The scores of two pictures of one scene: strict, and with the edge tolerance, over the
-/// pixels that are not `left_out` (all of them when it is empty).
-fn compare(ours: &Image, peer: &Image, background: &Image, left_out: &[bool]) -> (Score, Score) {
+/// The scores of two pictures of one scene: strict, and with the edge tolerance.
+fn compare(ours: &Image, peer: &Image, background: &Image) -> (Score, Score) {
     let a = distance(ours, background);
     let b = distance(peer, background);
     let width = ours.width as usize;
     let (mut agree, mut strict_clash, mut clash, mut sum) = (0u64, 0u64, 0u64, 0u64);
     for (i, (&x, &y)) in a.iter().zip(&b).enumerate() {
-        if left_out.get(i).copied().unwrap_or(false) {
-            continue;
-        }
         let strict = (x > COVERED && y <= BACKGROUND) || (y > COVERED && x <= BACKGROUND);
         if strict {
             strict_clash += 1;
@@ -638,23 +451,6 @@ fn compare(ours: &Image, peer: &Image, background: &Image, left_out: &[bool]) ->
             color,
         },
     )
-}
-
-/// The pixels inside any of `rects` (`[x0, y0, x1, y1]`, pixel coordinates), as a mask.
-fn mask(rects: &[[f32; 4]], width: u32, height: u32) -> Vec<bool> {
-    let (w, h) = (width as usize, height as usize);
-    let mut out = vec![false; w * h];
-    let clamp = |v: f32, n: usize| (v.max(0.0) as usize).min(n);
-    for r in rects {
-        let (x0, x1) = (clamp(r[0].floor(), w), clamp(r[2].ceil(), w));
-        let (y0, y1) = (clamp(r[1].floor(), h), clamp(r[3].ceil(), h));
-        for y in y0..y1 {
-            out[y * w + x0..y * w + x1]
-                .iter_mut()
-                .for_each(|m| *m = true);
-        }
-    }
-    out
 }
 
 /// Put ours and view3dscene's side by side, for looking at the worst cases.
@@ -729,7 +525,6 @@ fn renders_agree_with_view3dscene() {
 
     // (path, strict score, score with the edge tolerance, whether it has Text)
     let mut scores: Vec<(String, Score, Score, bool)> = Vec::new();
-    let mut known: Vec<(String, Score, &str)> = Vec::new();
     let (mut blank, mut failed) = (0, 0);
     let mut unrendered: Vec<(String, String)> = Vec::new();
     for path in &files {
@@ -748,43 +543,26 @@ fn renders_agree_with_view3dscene() {
         };
         match ours(&corpus, &file, width, height) {
             Ok(ours) => {
-                let (image, background) = (&ours.image, &ours.background);
-                let (strict, score) = compare(image, &peer, background, &[]);
-                // The same comparison away from the Text shapes, where there are some.
-                let outside = ours
-                    .text
-                    .as_ref()
-                    .filter(|rects| !rects.is_empty())
-                    .map(|rects| compare(image, &peer, background, &mask(rects, width, height)).1);
+                let (strict, score) = compare(&ours.image, &peer, &ours.background);
                 let name = path.replace('/', "_").replace(".wrl", ".png");
-                let _ = std::fs::write(worst_dir.join(name), side_by_side(image, &peer).png());
-                if let Some((_, why)) = KNOWN.iter().find(|(p, _)| p == path) {
-                    // A difference of glyphs alone: only while the rest of the picture agrees.
-                    let holds = *why != BITMAP_GLYPHS || outside.is_some_and(|o| o.passes());
-                    if holds {
-                        known.push((path.to_string(), score, why));
-                        continue;
-                    }
-                    common::report(&format!(
-                        "{path}: listed as a difference of glyphs alone, but the pictures differ away from the Text too; compared"
-                    ));
-                }
+                let _ =
+                    std::fs::write(worst_dir.join(name), side_by_side(&ours.image, &peer).png());
                 if all || !score.passes() {
+                    let why = KNOWN
+                        .iter()
+                        .find(|(p, _)| p == path)
+                        .map_or(String::new(), |(_, why)| {
+                            format!(" (known difference: {why})")
+                        });
                     common::report(&format!(
-                        "{path}: IoU {:.3} (strict {:.3}), colour {:.1}{}{}",
+                        "{path}: IoU {:.3} (strict {:.3}), colour {:.1}{}{why}",
                         score.iou,
                         strict.iou,
                         score.color,
-                        outside.map_or(String::new(), |o| format!(
-                            "; away from the Text: IoU {:.3}, colour {:.1}",
-                            o.iou, o.color
-                        )),
                         if score.passes() { "" } else { "  FAIL" }
                     ));
                 }
-                // With Text: some Text shape is drawn (from PROTOs, Inlines and gzipped files too).
-                let has_text = ours.text.as_ref().is_none_or(|rects| !rects.is_empty());
-                scores.push((path.to_string(), strict, score, has_text));
+                scores.push((path.to_string(), strict, score, ours.has_text));
             }
             Err(why) => unrendered.push((path.to_string(), why)),
         }
@@ -794,10 +572,13 @@ fn renders_agree_with_view3dscene() {
     let passed = scores.iter().filter(|s| s.2.passes()).count();
     let strict_passed = scores.iter().filter(|s| s.1.passes()).count();
     let percent = |n: usize, of: usize| 100.0 * n as f64 / of.max(1) as f64;
+    let known_failing = scores
+        .iter()
+        .filter(|s| !s.2.passes() && KNOWN.iter().any(|(p, _)| *p == s.0))
+        .count();
     common::report(&format!(
-        "render vs view3dscene at {width}x{height}: {} files, {blank} blank and {failed} failed in view3dscene, {} known differences left out, {compared} compared, {passed} pass ({:.1} %; {strict_passed}, {:.1} %, without the edge tolerance), {} not rendered by wrl",
+        "render vs view3dscene at {width}x{height}: {} files, {blank} blank and {failed} failed in view3dscene, {compared} compared, {passed} pass ({:.1} %; {strict_passed}, {:.1} %, without the edge tolerance), {known_failing} of the failing are known differences, {} not rendered by wrl",
         files.len(),
-        known.len(),
         percent(passed, compared),
         percent(strict_passed, compared),
         unrendered.len()
@@ -824,12 +605,6 @@ fn renders_agree_with_view3dscene() {
     ));
     for (path, why) in &unrendered {
         common::report(&format!("not rendered: {path}: {why}"));
-    }
-    for (path, score, why) in &known {
-        common::report(&format!(
-            "known difference, left out: {path}: IoU {:.3}, colour {:.1}: {why}",
-            score.iou, score.color
-        ));
     }
     let mut worst = scores.clone();
     worst.sort_by(|a, b| {
