@@ -1,13 +1,39 @@
 //! Golden pictures: `fixtures/render/<name>.wrl` rendered at 160 x 120 with 4 samples per
-//! pixel and the default (spec) options must give exactly `<name>.expected.png`, pixel for
-//! pixel; its warnings, if any, are in `<name>.warnings`. `UPDATE_EXPECT=1` rewrites both (look
+//! pixel and the default (spec) options, or those `<name>.options` changes ([`read_options`]),
+//! must give exactly `<name>.expected.png`, pixel for pixel; its warnings, if any, are in `<name>.warnings`. `UPDATE_EXPECT=1` rewrites both (look
 //! at every picture before committing it). A mismatch writes the new picture next to the temp
 //! directory's `wrl-golden-render/` for comparison.
 
 mod common;
 
-use vrml_render::{Image, Options};
+use vrml_render::{Image, Options, TextGlyphs};
 use vrml_runtime::FileLoader;
+
+/// The options a fixture's `<name>.options` file sets beside the defaults, one per line
+/// (`#` starts a comment): `texture_font PIXELS` ([`TextGlyphs::TextureFont`]) and
+/// `missing_panorama R G B` (`Options::missing_panorama`).
+fn read_options(path: &std::path::Path, options: &mut Options) {
+    let Ok(text) = std::fs::read_to_string(common::sibling(path, ".options")) else {
+        return;
+    };
+    for line in text.lines().map(str::trim) {
+        let words: Vec<&str> = line.split_whitespace().collect();
+        let number = |i: usize| -> f32 { words[i].parse().expect("a number") };
+        match words.as_slice() {
+            [] => {}
+            [comment, ..] if comment.starts_with('#') => {}
+            ["texture_font", pixels] => {
+                options.text = TextGlyphs::TextureFont {
+                    pixels: pixels.parse().expect("a pixel size"),
+                }
+            }
+            ["missing_panorama", _, _, _] => {
+                options.missing_panorama = Some([number(1), number(2), number(3)])
+            }
+            _ => panic!("{}: unknown option line `{line}`", path.display()),
+        }
+    }
+}
 
 fn render(path: &std::path::Path, threads: usize) -> (Image, String) {
     let text = std::fs::read_to_string(path).unwrap();
@@ -24,7 +50,7 @@ fn render(path: &std::path::Path, threads: usize) -> (Image, String) {
     // Inline worlds are grafted by the runtime, as `wrl render` does; what that finds is part
     // of the fixture's warnings.
     let inlined = vrml_runtime::inline(&mut resolved, &resolve_options);
-    let options = Options {
+    let mut options = Options {
         width: 160,
         height: 120,
         samples: 4,
@@ -34,6 +60,7 @@ fn render(path: &std::path::Path, threads: usize) -> (Image, String) {
         sources: &resolved.sources,
         ..Options::default()
     };
+    read_options(path, &mut options);
     let rendered = vrml_render::render(&resolved.scene, &options).expect("fixture renders");
     let name = path.file_name().unwrap().to_string_lossy().into_owned();
     let warnings: String = inlined
@@ -105,7 +132,12 @@ fn render_fixtures_match_their_pictures() {
 
 #[test]
 fn one_thread_draws_the_same_picture_as_all_cores() {
-    for name in ["transparency.wrl", "near-clip.wrl", "image-texture.wrl"] {
+    for name in [
+        "transparency.wrl",
+        "near-clip.wrl",
+        "image-texture.wrl",
+        "text-texture-font.wrl",
+    ] {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("fixtures/render")
             .join(name);

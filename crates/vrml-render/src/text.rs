@@ -64,3 +64,118 @@ impl TextureFonts {
         (quads, *atlas)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::{Options, TextGlyphs, render};
+
+    fn picture(scene: &str, text: TextGlyphs) -> crate::Image {
+        let document = vrml_parser::parse(scene).unwrap();
+        let scene = vrml_runtime::resolve(&document, &Default::default())
+            .unwrap()
+            .scene;
+        let options = Options {
+            width: 200,
+            height: 100,
+            samples: 1,
+            text,
+            ..Options::default()
+        };
+        render(&scene, &options).unwrap().image
+    }
+
+    /// Pixels that are not the black sky, how many of them are the full text colour, and
+    /// their box [x0, y0, x1, y1].
+    fn ink(image: &crate::Image) -> (usize, usize, [usize; 4]) {
+        let w = image.width as usize;
+        let mut b = [usize::MAX, usize::MAX, 0, 0];
+        let (mut covered, mut full) = (0, 0);
+        for (i, p) in image.rgb.chunks(3).enumerate() {
+            if p.iter().any(|&c| c > 16) {
+                covered += 1;
+                let (x, y) = (i % w, i / w);
+                b = [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)];
+            }
+            full += usize::from(p == [255, 255, 0]);
+        }
+        (covered, full, b)
+    }
+
+    const SCENE: &str = "#VRML V2.0 utf8
+Viewpoint { position 0 0 3 }
+DEF T Transform { translation -1.2 0 0 children Shape {
+  appearance Appearance { material Material { diffuseColor 0 0 0 emissiveColor 1 1 0 } }
+  geometry DEF W Text { string \"Wy\" fontStyle FontStyle { justify \"MIDDLE\" } } } }
+Transform { translation 1.2 0 0 scale -1 1 1 children Shape {
+  appearance Appearance { material Material { diffuseColor 0 0 0 emissiveColor 1 1 0 } }
+  geometry USE W } }";
+
+    #[test]
+    fn texture_font_draws_blended_glyphs_where_the_outlines_are() {
+        let outline = picture(SCENE, TextGlyphs::Outline);
+        let font = picture(SCENE, TextGlyphs::TextureFont { pixels: 20 });
+        assert_ne!(outline, font);
+        let (outline_ink, _, outline_box) = ink(&outline);
+        let (font_ink, full, font_box) = ink(&font);
+        // The same words in about the same place, within four bitmap pixels (here two picture
+        // pixels each): Castle's em is 20/19 of ours and its glyphs stand a pixel higher, so
+        // capitals reach 0.84 of the size instead of 0.73; and thicker: the bitmaps blur over
+        // about a pixel more than the aliased outlines cover.
+        let apart = outline_box.iter().zip(font_box).map(|(a, b)| a.abs_diff(b));
+        assert!(apart.max() <= Some(8), "{outline_box:?} and {font_box:?}");
+        let ratio = font_ink as f64 / outline_ink as f64;
+        assert!(
+            (1.0..2.5).contains(&ratio),
+            "{font_ink} against {outline_ink}"
+        );
+        // Blended by coverage: the glyphs' cores have the emissive colour, their edges fade.
+        assert!(full > 0 && full < font_ink, "{full} of {font_ink}");
+        // Both places of the USEd Text are drawn, the mirrored one too (Text is two-sided).
+        let half = |image: &crate::Image, right: bool| {
+            let w = image.width as usize;
+            image
+                .rgb
+                .chunks(3)
+                .enumerate()
+                .filter(|(i, p)| ((i % w) >= w / 2) == right && p.iter().any(|&c| c > 16))
+                .count()
+        };
+        let (left, right) = (half(&font, false), half(&font, true));
+        assert!(
+            left > 100 && left.abs_diff(right) * 20 < left,
+            "{left} and {right}"
+        );
+    }
+
+    #[test]
+    fn missing_panorama_faces_are_empty_or_one_colour() {
+        let scene = "#VRML V2.0 utf8
+Viewpoint { position 0 0 0 fieldOfView 0.5 }
+Background { skyColor 0 0 1 frontUrl \"nowhere.png\" }";
+        let document = vrml_parser::parse(scene).unwrap();
+        let scene = vrml_runtime::resolve(&document, &Default::default())
+            .unwrap()
+            .scene;
+        let options = |missing| Options {
+            width: 8,
+            height: 8,
+            samples: 1,
+            missing_panorama: missing,
+            ..Options::default()
+        };
+        let spec = render(&scene, &options(None)).unwrap();
+        assert_eq!(spec.image.pixel(4, 4), [0, 0, 255], "the sky shows (6.5)");
+        let white = render(&scene, &options(Some([1.0; 3]))).unwrap();
+        assert_eq!(
+            white.image.pixel(4, 4),
+            [255, 255, 255],
+            "view3dscene's white face"
+        );
+        assert_eq!(
+            spec.warnings.len(),
+            white.warnings.len(),
+            "warned either way"
+        );
+        assert!(!white.warnings.is_empty());
+    }
+}

@@ -116,6 +116,24 @@ fn one_thread_gives_the_same_bytes() {
 }
 
 #[test]
+fn texture_font_draws_the_golden_picture_of_view3dscenes_text() {
+    // The golden fixtures (tests/golden_render.rs) are 160 x 120 with 4 samples: the flag gives
+    // the picture `text-texture-font.options` asks for, and without it the outlines.
+    let args = ["--size", "160x120", "--samples", "4"];
+    let file = fixture("text.wrl");
+    let font = render(
+        &file,
+        "font.png",
+        &[&args[..], &["--texture-font", "20"]].concat(),
+    );
+    let outline = render(&file, "outline.png", &args);
+    let golden =
+        |name: &str| Image::read_png(&std::fs::read(fixture(name)).expect("golden")).expect("PNG");
+    assert!(font == golden("text-texture-font.expected.png"));
+    assert!(outline == golden("text.expected.png"));
+}
+
+#[test]
 fn bad_options_are_usage_errors() {
     let out_path = temp("never.png").to_string_lossy().into_owned();
     let file = fixture("primitives.wrl");
@@ -124,6 +142,8 @@ fn bad_options_are_usage_errors() {
         (vec!["--size", "big"], "WIDTHxHEIGHT"),
         (vec!["--samples", "3"], "square number"),
         (vec!["--size", "100000x100000"], "Options::max_samples"),
+        (vec!["--texture-font", "0"], "1..=256"),
+        (vec!["--texture-font", "257"], "1..=256"),
     ] {
         let mut all = vec!["render", file.as_str(), "-o", out_path.as_str()];
         all.extend(args.iter());

@@ -366,3 +366,6 @@ impl OutlinePen for Segments {
         }
     }
 }
+
+#[cfg(test)]
+mod tests;
