@@ -3,7 +3,7 @@
 
 use crate::texture::{Texture, Textures};
 use std::collections::HashMap;
-use vrml_geometry::text::{FontStyle, Text, TextMesh, TextOptions};
+use vrml_geometry::text::{FontStyle, Text, TextMesh, TextOptions, TextureFont};
 use vrml_runtime::{NodeId, Scene};
 
 /// How Text glyphs are drawn.
@@ -29,6 +29,8 @@ pub enum TextGlyphs {
 #[derive(Default)]
 pub(crate) struct TextureFonts {
     made: HashMap<NodeId, (TextMesh, usize)>,
+    /// The font, its faces hinted and glyphs rasterised once for every Text.
+    font: Option<TextureFont>,
 }
 
 impl TextureFonts {
@@ -42,6 +44,7 @@ impl TextureFonts {
         pixels: u32,
         textures: &mut Textures,
     ) -> (&TextMesh, usize) {
+        let font = self.font.get_or_insert_with(|| TextureFont::new(pixels));
         let (quads, atlas) = self.made.entry(node).or_insert_with(|| {
             let text = scene.node(node);
             let style = text
@@ -50,12 +53,7 @@ impl TextureFonts {
                 .map_or_else(FontStyle::default, |id| {
                     FontStyle::from_node(scene.node(id))
                 });
-            let made = vrml_geometry::text::texture_font(
-                &Text::from_node(text),
-                &style,
-                pixels,
-                &TextOptions::default(),
-            );
+            let made = font.layout(&Text::from_node(text), &style, &TextOptions::default());
             let mut atlas = Texture::new(made.atlas);
             (atlas.repeat_s, atlas.repeat_t) = (false, false);
             textures.list.push(atlas);

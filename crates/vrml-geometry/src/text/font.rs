@@ -7,7 +7,7 @@
 use super::TextWarning;
 
 /// The families every VRML97 browser supports (6.20.2).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Family {
     /// "SERIF", the default: DejaVu Serif.
     Serif,
@@ -18,7 +18,7 @@ pub enum Family {
 }
 
 /// The four styles of 6.20.2.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Style {
     /// "PLAIN" (the default; "" is the same).
     Plain,

@@ -65,7 +65,7 @@ mod tests;
 use std::collections::HashMap;
 
 pub use font::{Family, Style, face_data};
-pub use texture_font::{MAX_PIXELS, TextureFontText, texture_font};
+pub use texture_font::{MAX_PIXELS, TextureFont, TextureFontText, texture_font};
 pub use warning::TextWarning;
 
 use layout::{Advance, Frame};

@@ -71,98 +71,157 @@ struct Bitmap {
 
 /// The quads of `text` in `style`, its glyphs rasterised at `pixels` per em (view3dscene uses
 /// 20; clamped to 1..=[`MAX_PIXELS`]). At most `options.max_characters` characters are laid
-/// out.
+/// out. For many Text nodes, [`TextureFont::layout`] hints each face and rasterises each glyph
+/// once for all of them.
 pub fn texture_font(
     text: &Text,
     style: &FontStyle,
     pixels: u32,
     options: &TextOptions,
 ) -> TextureFontText {
-    let mut warnings = Vec::new();
-    let family = font::family(&style.family, &mut warnings);
-    let face_style = font::style(&style.style, &mut warnings);
-    let (major, minor) = layout::justify(&style.justify, &mut warnings);
-    let numbers = Numbers::check(text, style, &mut warnings);
-    let data = font::face_data(family, face_style);
-    let empty = |warnings| TextureFontText {
-        mesh: TextMesh::default(),
-        atlas: TextureImage {
-            width: 1,
-            height: 1,
-            components: 2,
-            texels: vec![[255, 255, 255, 0]],
-        },
-        warnings,
-    };
-    // The bundled files are checked by a test; should one not parse, there is nothing to draw.
-    let (Ok(face), Ok(font)) = (ttf_parser::Face::parse(data, 0), FontRef::new(data)) else {
-        return empty(warnings);
-    };
-    let lines = super::glyph_lines(
-        &face,
-        font::metrics(&face),
-        text,
-        true,
-        options,
-        &mut warnings,
-    );
-    let outlines = font.outline_glyphs();
-    let Ok(hinting) = HintingInstance::new(
-        &outlines,
-        Size::new(pixels.clamp(1, MAX_PIXELS) as f32),
-        LocationRef::default(),
-        HintingOptions::default(),
-    ) else {
-        return empty(warnings);
-    };
-    let raster = |id: ttf_parser::GlyphId| {
-        outlines
-            .get(skrifa::GlyphId::new(u32::from(id.0)))
-            .and_then(|glyph| rasterise(&glyph, &hinting))
-    };
+    TextureFont::new(pixels).layout(text, style, options)
+}
 
-    // Castle's row: the height of "Wy"; the descent of "y" places non-FIRST lines.
-    let measured = |c: char| face.glyph_index(c).and_then(raster);
-    let (w, y) = (measured('W'), measured('y'));
-    let pixels = pixels.clamp(1, MAX_PIXELS) as i32;
-    let (row, descent) = match (&w.as_ref().map(|b| b.0.top), &y) {
-        (Some(w_top), Some((y, _))) => {
-            let bottom = y.top - y.height as i32;
-            ((*w_top).max(y.top) - bottom, -bottom)
-        }
-        _ => (pixels, pixels / 5),
-    };
-    let (row, spacing) = (row.max(1) as f32, numbers.spacing);
-    let unit = numbers.size / row;
+/// The texture font at one pixel size: each face's hinting and each glyph's bitmap, made once
+/// for every Text laid out with it.
+pub struct TextureFont {
+    pixels: u32,
+    faces: HashMap<(font::Family, font::Style), Option<Face>>,
+}
 
-    // Each distinct glyph once, in the atlas; its advance with it.
-    let mut slots: HashMap<ttf_parser::GlyphId, Option<(usize, f32)>> = HashMap::new();
-    let mut bitmaps: Vec<(Bitmap, usize)> = Vec::new();
-    let mut advances: HashMap<ttf_parser::GlyphId, f32> = HashMap::new();
-    let mut atlas_width = 1;
-    for &(id, _) in lines.iter().flatten() {
-        if slots.contains_key(&id) {
-            continue;
+/// One face at the font's size.
+struct Face {
+    parsed: ttf_parser::Face<'static>,
+    outlines: skrifa::outline::OutlineGlyphCollection<'static>,
+    hinting: HintingInstance,
+    /// Each glyph's bitmap and advance; `None` for one that cannot be drawn.
+    glyphs: HashMap<ttf_parser::GlyphId, Option<(Bitmap, f32)>>,
+    /// Castle's row (the height of "Wy") and the descent of "y", in pixels.
+    row: i32,
+    descent: i32,
+}
+
+impl Face {
+    /// The face at `pixels` per em; `None` when the file cannot be read or hinted (the bundled
+    /// files are checked by a test).
+    fn new(data: &'static [u8], pixels: u32) -> Option<Face> {
+        let parsed = ttf_parser::Face::parse(data, 0).ok()?;
+        let outlines = FontRef::new(data).ok()?.outline_glyphs();
+        let hinting = HintingInstance::new(
+            &outlines,
+            Size::new(pixels as f32),
+            LocationRef::default(),
+            HintingOptions::default(),
+        )
+        .ok()?;
+        let mut face = Face {
+            parsed,
+            outlines,
+            hinting,
+            glyphs: HashMap::new(),
+            row: pixels as i32,
+            descent: pixels as i32 / 5,
+        };
+        let mut top_and_height = |c: char| {
+            let id = face.parsed.glyph_index(c)?;
+            face.glyph(id).map(|(b, _)| (b.top, b.height as i32))
+        };
+        if let (Some(w), Some(y)) = (top_and_height('W'), top_and_height('y')) {
+            let bottom = y.0 - y.1;
+            (face.row, face.descent) = ((w.0.max(y.0) - bottom).max(1), -bottom);
         }
-        let made = raster(id);
-        let advance = made.as_ref().map_or(0.0, |m| m.1);
-        advances.insert(id, advance);
-        let slot = made.and_then(|(bitmap, _)| {
-            (bitmap.width > 0 && bitmap.height > 0).then(|| {
-                let x = atlas_width;
-                atlas_width += bitmap.width + 1;
-                bitmaps.push((bitmap, x));
-                (bitmaps.len() - 1, advance)
+        Some(face)
+    }
+
+    /// Glyph `id`'s bitmap and advance, rasterised the first time it is asked for.
+    fn glyph(&mut self, id: ttf_parser::GlyphId) -> Option<&(Bitmap, f32)> {
+        let (outlines, hinting) = (&self.outlines, &self.hinting);
+        self.glyphs
+            .entry(id)
+            .or_insert_with(|| {
+                outlines
+                    .get(skrifa::GlyphId::new(u32::from(id.0)))
+                    .and_then(|glyph| rasterise(&glyph, hinting))
             })
-        });
-        slots.insert(id, slot);
+            .as_ref()
+    }
+}
+
+impl TextureFont {
+    /// The font at `pixels` per em (clamped to 1..=[`MAX_PIXELS`]); faces are read when a Text
+    /// first uses them.
+    pub fn new(pixels: u32) -> TextureFont {
+        TextureFont {
+            pixels: pixels.clamp(1, MAX_PIXELS),
+            faces: HashMap::new(),
+        }
+    }
+
+    /// The quads and atlas of `text` in `style` (see [`texture_font`]).
+    pub fn layout(
+        &mut self,
+        text: &Text,
+        style: &FontStyle,
+        options: &TextOptions,
+    ) -> TextureFontText {
+        let mut warnings = Vec::new();
+        let family = font::family(&style.family, &mut warnings);
+        let face_style = font::style(&style.style, &mut warnings);
+        let (major, minor) = layout::justify(&style.justify, &mut warnings);
+        let numbers = Numbers::check(text, style, &mut warnings);
+        let pixels = self.pixels;
+        let face = self
+            .faces
+            .entry((family, face_style))
+            .or_insert_with(|| Face::new(font::face_data(family, face_style), pixels));
+        let Some(face) = face else {
+            return TextureFontText {
+                mesh: TextMesh::default(),
+                atlas: pack(&[], 1, 2),
+                warnings,
+            };
+        };
+        let metrics = font::metrics(&face.parsed);
+        let lines = super::glyph_lines(&face.parsed, metrics, text, true, options, &mut warnings);
+        for &(id, _) in lines.iter().flatten() {
+            face.glyph(id);
+        }
+        lay_out(face, &lines, (major, minor), &numbers, warnings)
+    }
+}
+
+/// The quads of `lines` (every glyph already in `face`) and their atlas.
+fn lay_out(
+    face: &Face,
+    lines: &[Vec<(ttf_parser::GlyphId, super::layout::Advance)>],
+    (major, minor): (Justify, Justify),
+    numbers: &Numbers,
+    mut warnings: Vec<TextWarning>,
+) -> TextureFontText {
+    let (row, descent, spacing) = (face.row as f32, face.descent, numbers.spacing);
+    let unit = numbers.size / row;
+    let glyph = |id: &ttf_parser::GlyphId| face.glyphs.get(id).and_then(Option::as_ref);
+    let advance = |id: &ttf_parser::GlyphId| glyph(id).map_or(0.0, |g| g.1);
+
+    // Each distinct drawn glyph once in the atlas, at its x.
+    let mut slots: HashMap<ttf_parser::GlyphId, usize> = HashMap::new();
+    let mut bitmaps: Vec<(&Bitmap, usize)> = Vec::new();
+    let mut atlas_width = 1;
+    for (id, _) in lines.iter().flatten() {
+        if let Some((bitmap, _)) = glyph(id).filter(|g| g.0.width > 0 && g.0.height > 0) {
+            slots.entry(*id).or_insert_with(|| {
+                bitmaps.push((bitmap, atlas_width));
+                atlas_width += bitmap.width + 1;
+                bitmaps.len() - 1
+            });
+        }
     }
     let atlas_height = bitmaps.iter().map(|b| b.0.height).max().unwrap_or(0) + 2;
     let atlas = pack(&bitmaps, atlas_width, atlas_height);
 
     let widths: Vec<f32> = lines
         .iter()
-        .map(|line| line.iter().map(|(id, _)| advances[id]).sum())
+        .map(|line| line.iter().map(|(id, _)| advance(id)).sum())
         .collect();
     let count = lines.len() as f32;
     let mut mesh = TextMesh::default();
@@ -183,18 +242,18 @@ pub fn texture_font(
             baseline += (descent - 1) as f32 * spacing;
         }
         for (id, _) in line {
-            if let Some(Some((slot, _))) = slots.get(id) {
-                let (bitmap, x) = &bitmaps[*slot];
+            if let Some(&slot) = slots.get(id) {
+                let (bitmap, x) = bitmaps[slot];
                 quad(
                     &mut mesh,
                     [pen + bitmap.left as f32, baseline + bitmap.top as f32],
                     bitmap,
-                    *x,
+                    x,
                     [atlas.width as f32, atlas.height as f32],
                     unit,
                 );
             }
-            pen += advances[id];
+            pen += advance(id);
         }
     }
     let finite = |v: &[f32]| v.iter().all(|c| c.is_finite());
@@ -242,7 +301,7 @@ fn quad(
 
 /// The atlas of `bitmaps` (each at its x, on row 1 from the bottom), intensity 255, alpha
 /// the coverage, bottom row first.
-fn pack(bitmaps: &[(Bitmap, usize)], width: usize, height: usize) -> TextureImage {
+fn pack(bitmaps: &[(&Bitmap, usize)], width: usize, height: usize) -> TextureImage {
     let mut texels = vec![[255, 255, 255, 0]; width * height];
     for (bitmap, x) in bitmaps {
         for row in 0..bitmap.height {

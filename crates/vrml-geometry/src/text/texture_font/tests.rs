@@ -266,3 +266,17 @@ fn typewriter_is_fixed_pitch_in_whole_pixels() {
         "{gap}"
     );
 }
+
+#[test]
+fn one_font_for_many_texts_lays_each_out_as_alone() {
+    let mut font = TextureFont::new(20);
+    let cases = [
+        (lines(&["Wy go"]), styled("SANS", &["MIDDLE"], 1.0, 1.0)),
+        (lines(&["other", "lines"]), styled("SERIF", &["END", "END"], 2.0, 1.5)),
+        (lines(&["go Wy"]), styled("SANS", &[], 0.5, 1.0)),
+    ];
+    for (text, style) in &cases {
+        let shared = font.layout(text, style, &TextOptions::default());
+        assert_eq!(shared, run(text, style), "{:?}", text.string);
+    }
+}
