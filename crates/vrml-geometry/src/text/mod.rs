@@ -35,6 +35,7 @@
 //!   makes a line one `size × spacing` row with the baseline 0.16 × size above its bottom, so
 //!   its baselines lie 0.07 × size lower for minor BEGIN and 0.08 × size lower for END; its
 //!   glyphs are a 20-pixel bitmap whose "Wy" is `size` tall (an em of size × 20/19).
+//!   [`texture_font`] draws Text that way, for renderers that must match view3dscene.
 //!   `length` and `maxExtent` scale lines along the major axis, glyphs included (6.47.1
 //!   allows scaling or changing the spacing; scaling also works for a line of one character).
 //! * Texture coordinates (6.47.3): s = (x − x₀) / size, t = (y − y₀) / size, where (x₀, y₀) is
