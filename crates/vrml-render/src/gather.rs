@@ -3,11 +3,11 @@
 //! to what the rasterizer draws: every instance in world space, with its look (Material,
 //! decoded texture, TextureTransform) and the DirectionalLights in its scope.
 
-use crate::Options;
 use crate::draw::{DrawList, Lines, Look, Material, Mesh, Points};
 use crate::light::SceneLights;
 use crate::text::{TextGlyphs, TextureFonts};
 use crate::texture::Textures;
+use crate::{Camera, Options, billboard};
 use glam::{Affine2, Mat3, Vec2, Vec3};
 use std::borrow::Cow;
 use std::collections::HashMap;
@@ -15,9 +15,11 @@ use vrml_geometry::{Primitives, Tessellation};
 use vrml_parser::Code;
 use vrml_runtime::{Diagnostic, Scene};
 
-/// The draw list of `tessellation`, textures decoded through `textures`.
+/// The draw list of `tessellation`, textures decoded through `textures`; with a `camera`, the
+/// Shapes below Billboards turned toward it (`billboard`).
 pub(crate) fn gather(
     (scene, tessellation): (&Scene, &Tessellation),
+    camera: Option<&Camera>,
     options: &Options,
     lights: &SceneLights,
     textures: &mut Textures,
@@ -48,7 +50,12 @@ pub(crate) fn gather(
     for instance in &tessellation.instances {
         let mesh = &tessellation.meshes[instance.mesh.index()];
         let look = instance.appearance.map_or(0, |a| looks[a.index()]);
-        let world = instance.world;
+        let world = match camera {
+            Some(camera) if billboard::under_billboard(scene, &instance.path) => {
+                billboard::world(scene, &instance.path, camera)
+            }
+            _ => instance.world,
+        };
         let positions: Vec<Vec3> = mesh
             .positions
             .iter()

@@ -55,8 +55,8 @@
 //!
 //! # Limitations
 //! * MovieTexture is not drawn (with a warning); only the first frame of an animated GIF.
-//! * Billboard does not turn toward the viewer and LOD draws level 0 (as the geometry crate
-//!   does), so lights inside other LOD levels are left out too.
+//! * LOD draws level 0 (as the geometry crate does), so lights inside other LOD levels are left
+//!   out too. Billboards turn toward the camera (6.6; the Shapes below them, not the lights).
 //! * Transparent triangles are sorted by their centres, not split where they cross.
 //! * Mipmap levels are picked by the footprint of the sample (isotropic): a texture seen at a
 //!   grazing angle is blurred along the steep direction, as with OpenGL's trilinear filter.
@@ -66,6 +66,7 @@
 #![forbid(unsafe_code)]
 
 mod background;
+mod billboard;
 mod bind;
 mod camera;
 mod draw;
@@ -302,6 +303,7 @@ pub fn render_tessellation(
     let mut textures = texture::Textures::new(options.loader, options.max_texture_pixels);
     let draw = gather::gather(
         (scene, tessellation),
+        None,
         options,
         &lights,
         &mut textures,
@@ -333,14 +335,36 @@ pub fn render_tessellation(
         let moved = vrml_geometry::tessellate(&edited, &options.geometry)?;
         Some((edited, moved))
     };
+    // Gathered again for the edited scene, or to turn Billboards toward the camera (which the
+    // bounds of the first gathering chose). What this finds was said already.
+    let billboards = |scene: &Scene, tessellation: &vrml_geometry::Tessellation| {
+        tessellation
+            .instances
+            .iter()
+            .any(|i| billboard::under_billboard(scene, &i.path))
+    };
+    let again = |scene: &Scene, tessellation| {
+        let lights = light::collect(scene, options.max_places);
+        let mut textures = texture::Textures::new(options.loader, options.max_texture_pixels);
+        let mut said = Vec::new();
+        let draw = gather::gather(
+            (scene, tessellation),
+            Some(&camera),
+            options,
+            &lights,
+            &mut textures,
+            &mut said,
+        );
+        (draw, lights)
+    };
     let (scene, draw, mut lights) = match &edited {
-        None => (scene, draw, lights),
+        None if !billboards(scene, tessellation) => (scene, draw, lights),
+        None => {
+            let (draw, lights) = again(scene, tessellation);
+            (scene, draw, lights)
+        }
         Some((edited, moved)) => {
-            let lights = light::collect(edited, options.max_places);
-            let mut textures = texture::Textures::new(options.loader, options.max_texture_pixels);
-            // What this finds was said already, about the same nodes.
-            let mut said = Vec::new();
-            let draw = gather::gather((edited, moved), options, &lights, &mut textures, &mut said);
+            let (draw, lights) = again(edited, moved);
             (edited, draw, lights)
         }
     };

@@ -142,8 +142,8 @@ fn bad_options_are_usage_errors() {
         (vec!["--size", "big"], "WIDTHxHEIGHT"),
         (vec!["--samples", "3"], "square number"),
         (vec!["--size", "100000x100000"], "Options::max_samples"),
-        (vec!["--texture-font", "0"], "1..=256"),
-        (vec!["--texture-font", "257"], "1..=256"),
+        (vec!["--texture-font", "0"], "1..=64"),
+        (vec!["--texture-font", "65"], "1..=64"),
     ] {
         let mut all = vec!["render", file.as_str(), "-o", out_path.as_str()];
         all.extend(args.iter());

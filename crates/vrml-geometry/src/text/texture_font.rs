@@ -41,8 +41,10 @@ use super::layout::Justify;
 use super::{FontStyle, Numbers, Text, TextMesh, TextOptions, TextWarning, font, layout};
 use crate::image::TextureImage;
 
-/// The largest pixel size: the glyph bitmaps of one Text stay under a few megabytes.
-pub const MAX_PIXELS: u32 = 256;
+/// The largest pixel size. A glyph is then at most about 64 x 80 texels, so the atlas of a
+/// Text using every glyph of a bundled face (about 900) stays under 5 million texels (20 MB);
+/// view3dscene's 20 pixels make glyphs of about 20 x 25.
+pub const MAX_PIXELS: u32 = 64;
 
 /// The quads of a Text node's characters and the texture they sample.
 #[derive(Clone, Debug, PartialEq)]

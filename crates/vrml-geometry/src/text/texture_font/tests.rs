@@ -272,11 +272,44 @@ fn one_font_for_many_texts_lays_each_out_as_alone() {
     let mut font = TextureFont::new(20);
     let cases = [
         (lines(&["Wy go"]), styled("SANS", &["MIDDLE"], 1.0, 1.0)),
-        (lines(&["other", "lines"]), styled("SERIF", &["END", "END"], 2.0, 1.5)),
+        (
+            lines(&["other", "lines"]),
+            styled("SERIF", &["END", "END"], 2.0, 1.5),
+        ),
         (lines(&["go Wy"]), styled("SANS", &[], 0.5, 1.0)),
     ];
     for (text, style) in &cases {
         let shared = font.layout(text, style, &TextOptions::default());
         assert_eq!(shared, run(text, style), "{:?}", text.string);
     }
+}
+
+#[test]
+fn the_atlas_of_every_glyph_at_the_largest_size_stays_small() {
+    // Every character of the subsets' ranges (fonts/subset.sh), each once.
+    let all: String = (0x20..0x7f)
+        .chain(0xa0..0x180)
+        .chain(0x370..0x400)
+        .chain(0x400..0x460)
+        .chain(0x2010..0x2028)
+        .filter_map(char::from_u32)
+        .collect();
+    let out = texture_font(
+        &lines(&[&all]),
+        &styled("SERIF", &[], 1.0, 1.0),
+        MAX_PIXELS,
+        &TextOptions::default(),
+    );
+    let texels = out.atlas.width as usize * out.atlas.height as usize;
+    assert!(
+        out.mesh.positions.len() > 4 * 500,
+        "{} quads",
+        out.mesh.positions.len() / 4
+    );
+    assert!(
+        texels < 5_000_000,
+        "{} x {}",
+        out.atlas.width,
+        out.atlas.height
+    );
 }
