@@ -3,8 +3,8 @@
 //! Viewpoint, or for a scene without one view3dscene's framing of the bounding box), and the
 //! renderer's documented switches for the ways Castle draws what the spec leaves open or departs
 //! from it ([`castle_options`]: RGB textures multiplied by the diffuse colour, a global ambient
-//! of 0.2, a dark grey default background, white panorama faces for missing images, Text drawn
-//! from its texture font) and its line and point sizes.
+//! of 0.2, a dark grey default background, white panorama faces for missing images, the near
+//! plane at 0.6 avatarSize[0], Text drawn from its texture font) and its line and point sizes.
 //!
 //! For each scene: the silhouette (the pixels that differ from the background alone) must agree
 //! with an intersection-over-union of at least 0.95, and the mean colour difference over the
@@ -39,7 +39,7 @@ use vrml_render::{Camera, Image, Options, TextGlyphs, TextureMode};
 use vrml_runtime::FileLoader;
 
 /// The share of the scenes view3dscene draws that must agree: the target. The whole
-/// corpus reaches 0.922 (259 of 281; README, Rendering). It was 0.8 until a change of the
+/// corpus reaches 0.932 (262 of 281; README, Rendering). It was 0.8 until a change of the
 /// test's corpus path cost three scenes their Inlines and the test still passed.
 const MIN_AGREEING: f64 = 0.9;
 
@@ -114,6 +114,8 @@ fn castle_options<'a>(
         text: TextGlyphs::TextureFont { pixels: 20 },
         // A panorama face whose image is missing: white.
         missing_panorama: Some([1.0; 3]),
+        // The near plane at 0.6 avatarSize[0] (Castle's RadiusToProjectionNear).
+        near_plane: 0.6,
         ..Options::default()
     }
 }

@@ -16,7 +16,8 @@ pub struct Camera {
     pub orientation: Quat,
     /// The viewing angle of the smaller image dimension, in radians (6.53), in (0, π).
     pub field_of_view: f32,
-    /// Distance of the near clipping plane (NavigationInfo `avatarSize[0] / 2`).
+    /// Distance of the near clipping plane (NavigationInfo `avatarSize[0] / 2`, or
+    /// `Options::near_plane` of it).
     pub near: f32,
     /// Distance of the far clipping plane (NavigationInfo `visibilityLimit`, or beyond the
     /// world bounding box when that is 0); may be infinite.
@@ -56,13 +57,13 @@ pub enum ViewpointChoice {
     Index(usize),
 }
 
-/// The camera of `choice`, with near and far from the bound NavigationInfo, framing `bounds`
-/// when `fit` is set (keeping the view direction, backing off along it until the bounding
-/// sphere fits the field of view).
+/// The camera of `choice`, with near and far from the bound NavigationInfo (the near plane
+/// `near_share` × avatarSize[0]), framing `bounds` when `fit` is set (keeping the view
+/// direction, backing off along it until the bounding sphere fits the field of view).
 pub(crate) fn choose(
     scene: &Scene,
     bound: &Bound,
-    choice: &ViewpointChoice,
+    (choice, near_share): (&ViewpointChoice, f32),
     fit: bool,
     bounds: Option<(Vec3, Vec3)>,
     warnings: &mut Vec<Diagnostic>,
@@ -113,7 +114,12 @@ pub(crate) fn choose(
             visibility_limit = limit;
         }
     }
-    camera.near = avatar / 2.0 * scale;
+    let near_share = if near_share > 0.0 && near_share.is_finite() {
+        near_share
+    } else {
+        0.5
+    };
+    camera.near = avatar * near_share * scale;
     camera.far = if visibility_limit > 0.0 {
         visibility_limit * scale
     } else {

@@ -159,6 +159,11 @@ pub struct Options<'a> {
     pub height: u32,
     /// The Viewpoint the picture is taken from (default the first one, 4.6.10).
     pub viewpoint: &'a ViewpointChoice,
+    /// The near clipping plane's distance as a share of NavigationInfo `avatarSize[0]`
+    /// (default 0.5: 6.29 recommends half the collision radius; view3dscene takes 0.6,
+    /// Castle Game Engine's `RadiusToProjectionNear`). A value that is not positive and finite is
+    /// taken as 0.5.
+    pub near_plane: f32,
     /// Frame the world bounding box: keep the Viewpoint's direction and field of view, move
     /// the eye back along it until the box's bounding sphere fits (default false).
     pub fit: bool,
@@ -217,6 +222,7 @@ impl Default for Options<'_> {
             width: 800,
             height: 600,
             viewpoint: &FIRST,
+            near_plane: 0.5,
             fit: false,
             camera: None,
             samples: 4,
@@ -314,7 +320,7 @@ pub fn render_tessellation(
         None => camera::choose(
             scene,
             &bound,
-            options.viewpoint,
+            (options.viewpoint, options.near_plane),
             options.fit,
             draw.bounds(),
             &mut warnings,

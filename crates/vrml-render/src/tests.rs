@@ -272,3 +272,69 @@ fn lines_and_points_are_unlit_in_their_colour_or_emissive() {
         .count();
     assert_eq!(green, 3);
 }
+
+// Scene-level: the switches for view3dscene's pictures (`Options::near_plane`,
+// `Options::missing_panorama`; the texture font's are in `text.rs`).
+
+#[test]
+fn the_near_plane_is_a_share_of_the_avatar_size() {
+    // A heads-up square 0.08 in front of the eye, avatarSize 0.15 (FreeWRL's Nancy): the
+    // spec's half (0.075) keeps it, view3dscene's 0.6 (0.09) cuts it.
+    let scene = "#VRML V2.0 utf8
+NavigationInfo { avatarSize [ 0.15, 1.6, 0.75 ] }
+Viewpoint { position 0 0 0 }
+Shape { appearance Appearance { material Material { emissiveColor 1 1 1 } }
+  geometry IndexedFaceSet { coord Coordinate { point [ -0.01 -0.01 -0.08, 0.01 -0.01 -0.08,
+    0.01 0.01 -0.08, -0.01 0.01 -0.08 ] } coordIndex [ 0 1 2 3 ] } }";
+    let document = vrml_parser::parse(scene).unwrap();
+    let scene = vrml_runtime::resolve(&document, &Default::default())
+        .unwrap()
+        .scene;
+    let centre = |near_plane| {
+        let options = Options {
+            width: 8,
+            height: 8,
+            samples: 1,
+            near_plane,
+            ..Options::default()
+        };
+        let rendered = render(&scene, &options).unwrap();
+        (rendered.image.pixel(4, 4), rendered.camera.near)
+    };
+    assert_eq!(centre(0.5), ([255, 255, 255], 0.075));
+    assert_eq!(centre(0.6).0, [0, 0, 0]);
+    assert!((centre(0.6).1 - 0.09).abs() < 1e-6);
+    assert_eq!(centre(f32::NAN).1, 0.075, "taken as 0.5");
+}
+
+#[test]
+fn missing_panorama_faces_are_empty_or_one_colour() {
+    let scene = "#VRML V2.0 utf8
+Viewpoint { position 0 0 0 fieldOfView 0.5 }
+Background { skyColor 0 0 1 frontUrl \"nowhere.png\" }";
+    let document = vrml_parser::parse(scene).unwrap();
+    let scene = vrml_runtime::resolve(&document, &Default::default())
+        .unwrap()
+        .scene;
+    let options = |missing| Options {
+        width: 8,
+        height: 8,
+        samples: 1,
+        missing_panorama: missing,
+        ..Options::default()
+    };
+    let spec = render(&scene, &options(None)).unwrap();
+    assert_eq!(spec.image.pixel(4, 4), [0, 0, 255], "the sky shows (6.5)");
+    let white = render(&scene, &options(Some([1.0; 3]))).unwrap();
+    assert_eq!(
+        white.image.pixel(4, 4),
+        [255, 255, 255],
+        "view3dscene's white face"
+    );
+    assert_eq!(
+        spec.warnings.len(),
+        white.warnings.len(),
+        "warned either way"
+    );
+    assert!(!white.warnings.is_empty());
+}

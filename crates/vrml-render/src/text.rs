@@ -144,36 +144,4 @@ Transform { translation 1.2 0 0 scale -1 1 1 children Shape {
             "{left} and {right}"
         );
     }
-
-    #[test]
-    fn missing_panorama_faces_are_empty_or_one_colour() {
-        let scene = "#VRML V2.0 utf8
-Viewpoint { position 0 0 0 fieldOfView 0.5 }
-Background { skyColor 0 0 1 frontUrl \"nowhere.png\" }";
-        let document = vrml_parser::parse(scene).unwrap();
-        let scene = vrml_runtime::resolve(&document, &Default::default())
-            .unwrap()
-            .scene;
-        let options = |missing| Options {
-            width: 8,
-            height: 8,
-            samples: 1,
-            missing_panorama: missing,
-            ..Options::default()
-        };
-        let spec = render(&scene, &options(None)).unwrap();
-        assert_eq!(spec.image.pixel(4, 4), [0, 0, 255], "the sky shows (6.5)");
-        let white = render(&scene, &options(Some([1.0; 3]))).unwrap();
-        assert_eq!(
-            white.image.pixel(4, 4),
-            [255, 255, 255],
-            "view3dscene's white face"
-        );
-        assert_eq!(
-            spec.warnings.len(),
-            white.warnings.len(),
-            "warned either way"
-        );
-        assert!(!white.warnings.is_empty());
-    }
 }
