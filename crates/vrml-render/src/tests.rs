@@ -276,6 +276,14 @@ fn lines_and_points_are_unlit_in_their_colour_or_emissive() {
 // Scene-level: the switches for view3dscene's pictures (`Options::near_plane`,
 // `Options::missing_panorama`; the texture font's are in `text.rs`).
 
+/// The resolved scene of a VRML97 text.
+pub(crate) fn resolved(text: &str) -> Scene {
+    let document = vrml_parser::parse(text).unwrap();
+    vrml_runtime::resolve(&document, &Default::default())
+        .unwrap()
+        .scene
+}
+
 #[test]
 fn the_near_plane_is_a_share_of_the_avatar_size() {
     // A heads-up square 0.08 in front of the eye, avatarSize 0.15 (FreeWRL's Nancy): the
@@ -286,10 +294,7 @@ Viewpoint { position 0 0 0 }
 Shape { appearance Appearance { material Material { emissiveColor 1 1 1 } }
   geometry IndexedFaceSet { coord Coordinate { point [ -0.01 -0.01 -0.08, 0.01 -0.01 -0.08,
     0.01 0.01 -0.08, -0.01 0.01 -0.08 ] } coordIndex [ 0 1 2 3 ] } }";
-    let document = vrml_parser::parse(scene).unwrap();
-    let scene = vrml_runtime::resolve(&document, &Default::default())
-        .unwrap()
-        .scene;
+    let scene = resolved(scene);
     let centre = |near_plane| {
         let options = Options {
             width: 8,
@@ -312,10 +317,7 @@ fn missing_panorama_faces_are_empty_or_one_colour() {
     let scene = "#VRML V2.0 utf8
 Viewpoint { position 0 0 0 fieldOfView 0.5 }
 Background { skyColor 0 0 1 frontUrl \"nowhere.png\" }";
-    let document = vrml_parser::parse(scene).unwrap();
-    let scene = vrml_runtime::resolve(&document, &Default::default())
-        .unwrap()
-        .scene;
+    let scene = resolved(scene);
     let options = |missing| Options {
         width: 8,
         height: 8,

@@ -68,10 +68,7 @@ mod tests {
     use crate::{Options, TextGlyphs, render};
 
     fn picture(scene: &str, text: TextGlyphs) -> crate::Image {
-        let document = vrml_parser::parse(scene).unwrap();
-        let scene = vrml_runtime::resolve(&document, &Default::default())
-            .unwrap()
-            .scene;
+        let scene = crate::tests::resolved(scene);
         let options = Options {
             width: 200,
             height: 100,
