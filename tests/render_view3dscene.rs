@@ -39,7 +39,7 @@ use vrml_render::{Camera, Image, Options, TextGlyphs, TextureMode};
 use vrml_runtime::FileLoader;
 
 /// The share of the scenes view3dscene draws that must agree: the target. The whole
-/// corpus reaches 0.932 (262 of 281; README, Rendering). It was 0.8 until a change of the
+/// corpus reaches 0.940 (264 of 281; README, Rendering). It was 0.8 until a change of the
 /// test's corpus path cost three scenes their Inlines and the test still passed.
 const MIN_AGREEING: f64 = 0.9;
 

@@ -89,6 +89,9 @@ pub enum Code {
     IsAccess,
     /// An EXTERNPROTO without a URL, or none of whose URLs could be loaded; kept.
     ExternProtoUnloaded,
+    /// An EXTERNPROTO member declared as a field or an event of what the PROTO declares as an
+    /// exposedField: compatible, used as declared.
+    ExternProtoAccess,
     /// An Inline whose world is not read.
     Inline,
     // Natives and limits.
@@ -146,6 +149,7 @@ impl Code {
         Code::IsType,
         Code::IsAccess,
         Code::ExternProtoUnloaded,
+        Code::ExternProtoAccess,
         Code::Inline,
         Code::Native,
         Code::Limit,
@@ -194,6 +198,7 @@ impl Code {
             Code::IsType => "is-type",
             Code::IsAccess => "is-access",
             Code::ExternProtoUnloaded => "externproto-unloaded",
+            Code::ExternProtoAccess => "externproto-access",
             Code::Inline => "inline",
             Code::Native => "native",
             Code::Limit => "limit",

@@ -213,7 +213,11 @@ impl<'a> Resolver<'a, '_> {
             None => format!("{location} has no PROTO"),
         })?;
         // Every declared member must exist in the implementation with the same name and type
-        // (4.9), and, more safely than the spec asks, the same access kind (A12).
+        // (4.9), and, more safely than the spec asks, an access kind the PROTO's provides (A12):
+        // the same, or a field or event of an exposedField (which is a field with its two
+        // events, 4.7), which files write (white_dune's CubeTexture: `field SFBool repeatS`
+        // for the PROTO's exposedField) and view3dscene accepts. That one is warned about.
+        let mut narrowed = Vec::new();
         for &(access, ty, name) in &def.interface {
             match proto.interface.iter().find(|m| m.name == name) {
                 None => {
@@ -222,14 +226,29 @@ impl<'a> Resolver<'a, '_> {
                         proto.name
                     ));
                 }
-                Some(m) if m.ty != ty || m.access != access => {
+                Some(m)
+                    if m.ty != ty
+                        || !(m.access == access || m.access == AccessKind::ExposedField) =>
+                {
                     return Err(format!(
                         "`{name}` is {access} {ty} in the EXTERNPROTO but {} {} in PROTO `{}` of {location}",
                         m.access, m.ty, proto.name
                     ));
                 }
+                Some(m) if m.access != access => narrowed.push((access, name)),
                 Some(_) => {}
             }
+        }
+        for (access, name) in narrowed {
+            let at = crate::Location {
+                source: def.source,
+                span: def.name_span,
+            };
+            self.warn(
+                Code::ExternProtoAccess,
+                at,
+                format!("`{name}` is {access} in EXTERNPROTO `{}` and an exposedField in PROTO `{}` of {location}: compatible, used as {access}", def.name, proto.name),
+            );
         }
         Ok(proto)
     }
