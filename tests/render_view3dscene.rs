@@ -35,7 +35,7 @@ mod common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use vrml_render::{Camera, Image, Options, TextGlyphs, TextureMode};
+use vrml_render::{Camera, Image, Options};
 use vrml_runtime::FileLoader;
 
 /// The share of the scenes view3dscene draws that must agree: the target. The whole
@@ -91,7 +91,8 @@ fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).to_path_buf()
 }
 
-/// The renderer's switches for Castle's departures from the spec (geometry.md D1, G6, G7).
+/// One sample per pixel, as view3dscene's screenshots, and every switch as view3dscene draws
+/// (`Options::like_view3dscene`; geometry.md D1, G6, G7).
 fn castle_options<'a>(
     width: u32,
     height: u32,
@@ -104,20 +105,9 @@ fn castle_options<'a>(
         samples: 1,
         loader: Some(loader),
         location,
-        texture_mode: TextureMode::Modulate,
-        global_ambient: 0.2,
-        default_background: [0.1, 0.1, 0.1],
-        // view3dscene draws lines 2 pixels wide and points 3 pixels wide.
-        line_width: 2.0,
-        point_size: 3.0,
-        // view3dscene's Text: Castle's texture font, DejaVu hinted at 20 pixels.
-        text: TextGlyphs::TextureFont { pixels: 20 },
-        // A panorama face whose image is missing: white.
-        missing_panorama: Some([1.0; 3]),
-        // The near plane at 0.6 avatarSize[0] (Castle's RadiusToProjectionNear).
-        near_plane: 0.6,
         ..Options::default()
     }
+    .like_view3dscene()
 }
 
 /// view3dscene's camera for a scene without a Viewpoint (CameraViewpointForWholeScene in

@@ -245,6 +245,34 @@ impl Default for Options<'_> {
     }
 }
 
+impl Options<'_> {
+    /// These options with every switch set as view3dscene (Castle Game Engine 7, the peer
+    /// `tests/render_view3dscene.rs` compares with) draws where the spec leaves the choice open
+    /// or where it departs from the spec: RGB textures multiplied by the diffuse colour, a
+    /// global ambient of 0.2, a dark grey sky without Background, lines 2 and points 3 pixels
+    /// wide, white panorama faces for missing images, the near plane at 0.6 × avatarSize[0],
+    /// and Text from its 20-pixel texture font. The rest (size, samples, loader...) is kept.
+    ///
+    /// ```
+    /// let options = vrml_render::Options::default().like_view3dscene();
+    /// assert_eq!(options.text, vrml_render::TextGlyphs::TextureFont { pixels: 20 });
+    /// assert_eq!((options.width, options.samples), (800, 4));
+    /// ```
+    pub fn like_view3dscene(self) -> Self {
+        Options {
+            texture_mode: TextureMode::Modulate,
+            global_ambient: 0.2,
+            default_background: [0.1, 0.1, 0.1],
+            line_width: 2.0,
+            point_size: 3.0,
+            text: TextGlyphs::TextureFont { pixels: 20 },
+            missing_panorama: Some([1.0; 3]),
+            near_plane: 0.6,
+            ..self
+        }
+    }
+}
+
 /// A rendered picture and what it was made with.
 #[derive(Clone, Debug)]
 pub struct Rendered {

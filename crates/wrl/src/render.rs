@@ -40,8 +40,14 @@ pub struct Args {
     #[arg(long, value_name = "PIXELS", value_parser = clap::value_parser!(u32).range(1..=vrml_geometry::text::MAX_PIXELS as i64))]
     texture_font: Option<u32>,
     /// Ambient light every lit shape receives besides its lights' (VRML97 has none: 0).
-    #[arg(long, default_value_t = 0.0, value_name = "INTENSITY")]
-    ambient: f32,
+    #[arg(long, value_name = "INTENSITY")]
+    ambient: Option<f32>,
+    /// Draw as view3dscene does where the spec leaves the choice open or where it departs from
+    /// the spec (vrml_render::Options::like_view3dscene: --modulate, --ambient 0.2,
+    /// --texture-font 20, a dark grey sky, 2-pixel lines, white faces for missing panorama
+    /// images, the near plane at 0.6 avatarSize); --ambient and --texture-font given too win.
+    #[arg(long)]
+    like_view3dscene: bool,
     /// Print how long each step took.
     #[arg(long)]
     time: bool,
@@ -99,7 +105,7 @@ pub fn run(args: &Args) -> Outcome {
     };
     let loader = loader(&input, &args.resolve);
     let location = location(&input);
-    let render_options = vrml_render::Options {
+    let mut render_options = vrml_render::Options {
         width: args.size.0,
         height: args.size.1,
         viewpoint: &viewpoint,
@@ -119,9 +125,19 @@ pub fn run(args: &Args) -> Outcome {
             .map_or(TextGlyphs::Outline, |pixels| TextGlyphs::TextureFont {
                 pixels,
             }),
-        global_ambient: args.ambient,
+        global_ambient: args.ambient.unwrap_or(0.0),
         ..vrml_render::Options::default()
     };
+    if args.like_view3dscene {
+        render_options = render_options.like_view3dscene();
+        // What was asked for on the command line wins over the preset.
+        if let Some(pixels) = args.texture_font {
+            render_options.text = TextGlyphs::TextureFont { pixels };
+        }
+        if let Some(ambient) = args.ambient {
+            render_options.global_ambient = ambient;
+        }
+    }
     let scene = &resolved.scene;
     let tessellation = match vrml_geometry::tessellate(scene, &render_options.geometry) {
         Ok(t) => t,

@@ -134,6 +134,34 @@ fn texture_font_draws_the_golden_picture_of_view3dscenes_text() {
 }
 
 #[test]
+fn like_view3dscene_sets_its_switches_and_given_flags_win() {
+    let args = ["--size", "160x120", "--samples", "1"];
+    let file = fixture("text.wrl");
+    let like = render(
+        &file,
+        "like.png",
+        &[&args[..], &["--like-view3dscene"]].concat(),
+    );
+    // view3dscene's dark grey sky where the scene has no Background.
+    assert_eq!(like.pixel(0, 0), [26, 26, 26]);
+    let plain = render(&file, "plain.png", &args);
+    assert_eq!(plain.pixel(0, 0), [0, 0, 0]);
+    // The texture font at 20 pixels, unless another size is asked for.
+    let font = render(
+        &file,
+        "like-12.png",
+        &[&args[..], &["--like-view3dscene", "--texture-font", "12"]].concat(),
+    );
+    assert!(font != like);
+    let font20 = render(
+        &file,
+        "like-20.png",
+        &[&args[..], &["--like-view3dscene", "--texture-font", "20"]].concat(),
+    );
+    assert!(font20 == like);
+}
+
+#[test]
 fn bad_options_are_usage_errors() {
     let out_path = temp("never.png").to_string_lossy().into_owned();
     let file = fixture("primitives.wrl");
