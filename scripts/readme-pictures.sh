@@ -5,9 +5,11 @@ cd "$(dirname "$0")/.."
 cargo build --release -p wrl
 wrl=target/release/wrl
 $wrl render fixtures/paper/figure5.wrl -o docs/figure5.png --size 1000x500 --samples 16
-for name in primitives spot-light image-texture fog background-panorama inline; do
+for name in primitives spot-light image-texture fog background-panorama inline text billboard; do
   $wrl render "fixtures/render/$name.wrl" -o "docs/render-$name.png" --size 320x240 --samples 16
 done
+$wrl render fixtures/render/text.wrl -o docs/render-text-texture-font.png --size 320x240 --samples 16 \
+  --texture-font 20
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 $wrl mountain --colors -o "$tmp/mountain.wrl"
