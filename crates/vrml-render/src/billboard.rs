@@ -102,6 +102,34 @@ mod tests {
     }
 
     #[test]
+    fn a_billboard_already_facing_the_eye_keeps_the_tessellations_matrix() {
+        // Transforms with every field, around a Billboard whose Z already points at the eye:
+        // the path's product is the walk's world matrix.
+        let scene = crate::tests::resolved(
+            "#VRML V2.0 utf8
+Transform { translation 1 2 3 rotation 0 1 0 0 scale 2 2 2 center 1 0 0
+  children Billboard { children Transform { translation 0 1 0 rotation 0 0 1 0.5
+    scaleOrientation 1 0 0 0.3 scale 1 3 1
+    children Shape { geometry Box {} } } } }",
+        );
+        let tessellation =
+            vrml_geometry::tessellate(&scene, &vrml_geometry::Options::default()).unwrap();
+        let instance = &tessellation.instances[0];
+        assert!(under_billboard(&scene, &instance.path));
+        // The Billboard's origin is at T + C - S C = (0, 2, 3), unrotated: an eye along its +Z.
+        let camera = Camera {
+            position: Vec3::new(0.0, 2.0, 13.0),
+            ..Camera::default()
+        };
+        let world = world(&scene, &instance.path, &camera);
+        assert!(
+            world.abs_diff_eq(instance.world, 1e-5),
+            "{world} {}",
+            instance.world
+        );
+    }
+
+    #[test]
     fn undefined_turns_are_none_and_zero_axis_aligns_with_the_viewer() {
         // Eye on the axis, axis along Z: the identity.
         assert_eq!(
