@@ -56,11 +56,12 @@ pub(crate) fn gather(
             }
             _ => instance.world,
         };
-        let positions: Vec<Vec3> = mesh
-            .positions
-            .iter()
-            .map(|&p| world.transform_point3(Vec3::from(p)))
-            .collect();
+        let to_world = |points: &[[f32; 3]]| -> Vec<Vec3> {
+            points
+                .iter()
+                .map(|&p| world.transform_point3(Vec3::from(p)))
+                .collect()
+        };
         let colors: Vec<Vec3> = mesh.colors.iter().map(|&c| Vec3::from(c)).collect();
         match &mesh.primitives {
             Primitives::Triangles(triangles) => {
@@ -87,18 +88,13 @@ pub(crate) fn gather(
                             draw.looks.push(with_atlas);
                             draw.looks.len() - 1
                         });
-                        let positions = quads
-                            .positions
-                            .iter()
-                            .map(|&p| world.transform_point3(Vec3::from(p)))
-                            .collect();
                         let triangles: Vec<[u32; 3]> = quads
                             .indices
                             .chunks_exact(3)
                             .map(|t| [t[0], t[1], t[2]])
                             .collect();
                         (
-                            positions,
+                            to_world(&quads.positions),
                             &quads.normals,
                             &quads.tex_coords,
                             Cow::Owned(triangles),
@@ -106,7 +102,7 @@ pub(crate) fn gather(
                         )
                     }
                     None => (
-                        positions,
+                        to_world(&mesh.positions),
                         &mesh.normals,
                         &mesh.tex_coords,
                         Cow::Borrowed(triangles),
@@ -137,13 +133,13 @@ pub(crate) fn gather(
                 });
             }
             Primitives::Lines(segments) => draw.lines.push(Lines {
-                positions,
+                positions: to_world(&mesh.positions),
                 colors,
                 segments: segments.clone(),
                 look,
             }),
             Primitives::Points => draw.points.push(Points {
-                positions,
+                positions: to_world(&mesh.positions),
                 colors,
                 look,
             }),

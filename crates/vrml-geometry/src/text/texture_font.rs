@@ -8,8 +8,9 @@
 //!
 //! The glyphs are hinted by `skrifa` (the TrueType interpreter, FreeType's default smooth
 //! target) and their coverage computed by `ab_glyph_rasterizer` (exact area coverage, as
-//! FreeType's smooth rasteriser): over the printable ASCII of four faces, the bitmaps have
-//! FreeType's boxes and advances and differ from its coverage by about 1.4 % of the ink.
+//! FreeType's smooth rasteriser). The tests hold six glyphs to FreeType's boxes, advances and
+//! ink (within 3 %); a one-off comparison over the printable ASCII of four faces (freetype-py,
+//! not kept) found the same boxes and advances and 1.4 % of the ink apart.
 //!
 //! The layout is Castle's `TextProxy`, measured against view3dscene 4.2 where its source and
 //! the installed program differ:
@@ -307,8 +308,8 @@ fn pack(bitmaps: &[(&Bitmap, usize)], width: usize, height: usize) -> TextureIma
     let mut texels = vec![[255, 255, 255, 0]; width * height];
     for (bitmap, x) in bitmaps {
         for row in 0..bitmap.height {
-            // Bitmap rows are top first; the atlas is bottom first.
-            let y = 1 + bitmap.height - 1 - row;
+            // Bitmap rows are top first; the atlas is bottom first, above a padding row.
+            let y = bitmap.height - row;
             for column in 0..bitmap.width {
                 texels[y * width + x + column][3] = bitmap.coverage[row * bitmap.width + column];
             }
